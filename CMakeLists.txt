@@ -1,0 +1,120 @@
+cmake_minimum_required(VERSION 3.18)
+project(bridgedyn VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(BD_WERROR "Treat warnings as errors on bridgedyn targets" OFF)
+option(BD_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(BD_OPENMP "Parallel sweeps with OpenMP" ON)
+
+include(CTest)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+find_library(UDUNITS2_LIB udunits2 REQUIRED)
+find_path(UDUNITS2_INCLUDE udunits2.h PATHS /usr/include/udunits2 REQUIRED)
+find_library(HPDF_LIB hpdf REQUIRED)
+find_path(HPDF_INCLUDE hpdf.h REQUIRED)
+find_library(M_LIB m)
+if(BD_OPENMP)
+  find_package(OpenMP COMPONENTS C)
+endif()
+
+set(BD_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wdouble-promotion
+    -Wstrict-prototypes -Wmissing-prototypes -Wwrite-strings -Wvla -Wformat=2)
+if(BD_WERROR)
+  list(APPEND BD_WARNINGS -Werror)
+endif()
+if(BD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+function(bd_target_setup tgt)
+  target_compile_options(${tgt} PRIVATE ${BD_WARNINGS})
+  target_compile_definitions(${tgt} PRIVATE
+    BD_VERSION="${PROJECT_VERSION}"
+    BD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endfunction()
+
+# Layer 1: the numerical core (never includes io/report/cli headers).
+file(GLOB BD_CORE_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/core/*.c)
+add_library(bridgedyn_core STATIC ${BD_CORE_SRC})
+target_include_directories(bridgedyn_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(bridgedyn_core PUBLIC PkgConfig::GSL ${M_LIB})
+if(OpenMP_C_FOUND)
+  target_link_libraries(bridgedyn_core PUBLIC OpenMP::OpenMP_C)
+  target_compile_definitions(bridgedyn_core PUBLIC BD_HAVE_OPENMP=1)
+endif()
+bd_target_setup(bridgedyn_core)
+
+# Layer 2: input/output (the only place that includes cJSON.h / udunits2.h).
+file(GLOB BD_IO_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/io/*.c)
+add_library(bridgedyn_io STATIC ${BD_IO_SRC})
+target_include_directories(bridgedyn_io PRIVATE ${UDUNITS2_INCLUDE})
+target_link_libraries(bridgedyn_io PUBLIC bridgedyn_core PRIVATE PkgConfig::CJSON ${UDUNITS2_LIB})
+bd_target_setup(bridgedyn_io)
+
+# Layer 3: the report (the only place that includes hpdf.h).
+file(GLOB BD_REPORT_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/report/*.c)
+if(BD_REPORT_SRC)
+  add_library(bridgedyn_report STATIC ${BD_REPORT_SRC})
+  target_include_directories(bridgedyn_report PRIVATE ${HPDF_INCLUDE})
+  target_link_libraries(bridgedyn_report PUBLIC bridgedyn_core bridgedyn_io PRIVATE ${HPDF_LIB})
+  bd_target_setup(bridgedyn_report)
+  set(BD_REPORT_LIB bridgedyn_report)
+endif()
+
+# Layer 4: the CLI (the only place with main, argv, stdout/stderr and exit).
+file(GLOB BD_CLI_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.c)
+add_executable(bridgedyn ${BD_CLI_SRC})
+target_link_libraries(bridgedyn PRIVATE bridgedyn_io ${BD_REPORT_LIB})
+bd_target_setup(bridgedyn)
+
+# Tests: every tests/test_*.c is one program, label "unit" (or "slow" when the
+# file is tests/test_slow_*.c).  CLI cases are data in tests/cli/*.case.
+if(BUILD_TESTING)
+  file(GLOB BD_TEST_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.c)
+  foreach(src ${BD_TEST_SRC})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src} ${CMAKE_SOURCE_DIR}/tests/harness.c)
+    target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/src)
+    target_link_libraries(${name} PRIVATE bridgedyn_io ${BD_REPORT_LIB})
+    bd_target_setup(${name})
+    add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    if(name MATCHES "^test_slow_")
+      set_tests_properties(${name} PROPERTIES LABELS "slow" TIMEOUT 600)
+    else()
+      set_tests_properties(${name} PROPERTIES LABELS "unit" TIMEOUT 300)
+    endif()
+  endforeach()
+  # Debian's python3 (where python3-jsonschema is installed) before any other.
+  find_program(BD_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(NOT BD_PYTHON)
+    find_program(BD_PYTHON NAMES python3 REQUIRED)
+  endif()
+  add_test(NAME schema_examples COMMAND ${BD_PYTHON} ${CMAKE_SOURCE_DIR}/tests/check_schema.py)
+  set_tests_properties(schema_examples PROPERTIES LABELS "cli")
+  file(GLOB BD_CLI_CASES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/cli/*.case)
+  foreach(case ${BD_CLI_CASES})
+    get_filename_component(name ${case} NAME_WE)
+    add_test(NAME cli_${name}
+      COMMAND ${BD_PYTHON} ${CMAKE_SOURCE_DIR}/tests/run_cli_case.py $<TARGET_FILE:bridgedyn> ${case}
+      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(cli_${name} PROPERTIES LABELS "cli" TIMEOUT 300)
+  endforeach()
+endif()
+
+# Benchmarks (not tests): bench/*.c
+file(GLOB BD_BENCH_SRC CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.c)
+foreach(src ${BD_BENCH_SRC})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE bridgedyn_io)
+  bd_target_setup(${name})
+endforeach()

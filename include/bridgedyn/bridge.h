@@ -1,0 +1,75 @@
+/* bridgedyn/bridge.h - the structural description of a beam bridge.
+ *
+ * A bridge is a straight Euler-Bernoulli beam over n_spans spans, with a
+ * support at each end of every span (n_spans + 1 supports), and a
+ * piecewise-constant section given as segments along the beam.  The struct is
+ * transparent and holds no pointers: it is filled by the io layer (or by hand
+ * in tests) and checked by bd_bridge_check().
+ *
+ * Conventions (used by every module): x [m] runs from the left end support
+ * (x = 0) to the right end support (x = bd_bridge_length()).  Deflection w is
+ * positive DOWNWARD, loads are positive downward (gravity), bending moment is
+ * positive SAGGING (M = -EI w''), shear V = dM/dx.
+ */
+#ifndef BRIDGEDYN_BRIDGE_H
+#define BRIDGEDYN_BRIDGE_H
+
+#include <stddef.h>
+
+#include "bridgedyn/error.h"
+
+#define BD_MAX_SPANS 16
+#define BD_MAX_SEGMENTS 64
+
+typedef enum {
+  BD_SUPPORT_PINNED = 0, /* w = 0, rotation free (hinge or roller) */
+  BD_SUPPORT_FIXED = 1,  /* w = 0, rotation = 0 (built in) */
+  BD_SUPPORT_FREE = 2    /* no restraint (cantilever tip); end supports only */
+} bd_support_kind;
+
+/* One segment of constant section. */
+typedef struct {
+  double length; /* [m] */
+  double EI;     /* flexural rigidity [N m^2] */
+  double mass;   /* mass per length incl. superimposed dead load [kg/m] */
+} bd_segment;
+
+typedef struct {
+  size_t n_spans;
+  double span[BD_MAX_SPANS];                 /* span lengths [m] */
+  bd_support_kind support[BD_MAX_SPANS + 1]; /* left to right */
+  size_t n_segments;
+  bd_segment segment[BD_MAX_SEGMENTS];       /* lengths sum to the total length */
+  double damping_ratio;                      /* modal damping ratio, all modes [-] */
+} bd_bridge;
+
+/* A simply supported uniform single span (convenience for tests, examples). */
+bd_bridge bd_bridge_simple(double L, double EI, double mass, double zeta);
+
+/* A uniform continuous beam over n equal or unequal spans, pinned supports. */
+bd_bridge bd_bridge_continuous(size_t n_spans, const double *spans, double EI,
+                               double mass, double zeta);
+
+/* Total length [m]. */
+double bd_bridge_length(const bd_bridge *b);
+
+/* Position of support k (0..n_spans) [m]. */
+double bd_bridge_support_x(const bd_bridge *b, size_t k);
+
+/* Section properties at x (the segment containing x; at a segment boundary
+ * the segment to the right, at the right end the last one). */
+const bd_segment *bd_bridge_segment_at(const bd_bridge *b, double x);
+
+/* Total mass [kg]. */
+double bd_bridge_mass(const bd_bridge *b);
+
+/* 1 when the bridge is one span, pinned at both ends, uniform section (the
+ * case with closed-form sine modes). */
+int bd_bridge_is_simple_uniform(const bd_bridge *b);
+
+/* Validate: counts, positive finite lengths/EI/mass, segment lengths summing
+ * to the span total (relative 1e-9), damping in [0, 1), a stable structure.
+ * `where` prefixes the JSON path in messages (e.g. "$.bridge"). */
+bd_status bd_bridge_check(const bd_bridge *b, const char *where, bd_error *err);
+
+#endif

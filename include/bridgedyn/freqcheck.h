@@ -1,0 +1,54 @@
+/* bridgedyn/freqcheck.h - empirical cross-checks of the first frequency.
+ *
+ * Compares the section-based first bending frequency with estimates from the
+ * span alone (CODES.md):
+ *  - the EN 1991-2 Figure 6.10 band (rule en1991-2.freq-limits), evaluated at
+ *    the longest span (the band is stated for simple spans: for continuous
+ *    bridges this is an approximation, and the output says so);
+ *  - n0 = 17.75 / sqrt(delta0) (rule en1991-2.n0-deflection), delta0 the
+ *    largest midspan deflection under the bridge's own mass (permanent
+ *    actions: structure + superimposed dead load), computed exactly from
+ *    influence lines;
+ *  - EN 1991-1-4 F.2 (rule en1991-1-4.f2): n1 = K^2/(2 pi L^2) sqrt(EI/m) for a
+ *    single uniform span with K from the support condition (pinned-pinned,
+ *    pinned-fixed "propped", fixed-fixed); not applicable otherwise.
+ * The provisions are passed in (loaded from rules/ by the io layer); NULL
+ * skips that check.
+ */
+#ifndef BRIDGEDYN_FREQCHECK_H
+#define BRIDGEDYN_FREQCHECK_H
+
+#include "bridgedyn/bridge.h"
+#include "bridgedyn/error.h"
+#include "bridgedyn/provision.h"
+
+typedef struct {
+  double f1;            /* the section-based value checked [Hz] */
+  double L;             /* span used for the band [m] (longest span) */
+  int has_band;
+  int band_in_range;    /* 1 when L lies inside the band's range (4-100 m) */
+  double band_upper;    /* [Hz] */
+  double band_lower;    /* [Hz] */
+  int within_band;      /* lower <= f1 <= upper */
+  int has_deflection;
+  double delta0;        /* dead-load midspan deflection [m] (max over spans) */
+  double x_delta0;      /* where [m] */
+  double n0_deflection; /* 17.75/sqrt(delta0 in mm) [Hz] */
+  int has_f2;
+  double K;             /* [-] */
+  double n1_f2;         /* [Hz] */
+  char f2_support[32];  /* "simply supported", "propped", "fixed" */
+} bd_freqcheck;
+
+bd_status bd_freqcheck_compute(const bd_bridge *b, double f1,
+                               const bd_provision *band,
+                               const bd_provision *n0_deflection,
+                               const bd_provision *f2, bd_freqcheck *out,
+                               bd_error *err);
+
+/* Dead-load deflection at x [m] under g = 9.80665 m/s^2 times the mass per
+ * length, by integration of the exact deflection influence line [m]. */
+bd_status bd_freqcheck_dead_load_deflection(const bd_bridge *b, double x,
+                                            double *out, bd_error *err);
+
+#endif

@@ -1,0 +1,55 @@
+/* bridgedyn/input.h - read an analysis from a JSON input file.
+ *
+ * Format (README.md "Input file", schema/bridgedyn.schema.json): a JSON
+ * object with "bridge", "vehicle" and "speeds" (required) and "project",
+ * "lanes", "analysis", "road", "description", "comment", "$schema"
+ * (optional).  Every dimensional value is either a JSON number, taken as SI
+ * (m, kg, s, N, Pa), or a string "value unit" converted with UDUNITS-2
+ * (units.h: "96 ft", "120 kip", "60 mph"; a pound in a force slot is
+ * pound-force, in a mass slot pound-mass).
+ *
+ * Errors are BD_ERR_INPUT (BD_ERR_IO when the file cannot be read), first
+ * error wins, with err->file = the file name, err->where = the JSON path of
+ * the offending value ("$.bridge.spans[1]"; for JSON syntax errors
+ * "line L, column C") and a message giving the value, its unit and the
+ * expected form.  Unknown keys are errors, with a did-you-mean suggestion.
+ * On error the contents of *out are unspecified.
+ *
+ * Not yet acted upon (accepted so that files written for later versions
+ * still validate): "road" (checked for known keys, otherwise ignored: the
+ * road is smooth), "description"/"comment" in any object.  Vehicle models
+ * other than "forces" ("sprung_mass", "quarter_car", "two_axle", "library")
+ * and "vehicles" (several vehicles) are refused as not supported yet.
+ */
+#ifndef BRIDGEDYN_INPUT_H
+#define BRIDGEDYN_INPUT_H
+
+#include <stddef.h>
+
+#include "bridgedyn/error.h"
+#include "bridgedyn/model.h"
+
+/* Read and parse the file at path (at most 16 MiB) into *out: defaults
+ * (bd_model_default), then the file's values, derived section properties
+ * (bd_section_derive), bridge segments and bd_bridge_check.  Also fills
+ * out->source_file and out->sha256 (of the file's bytes). */
+bd_status bd_input_load(const char *path, bd_model *out, bd_error *err);
+
+/* The same from NUL-terminated text; name is used for messages and
+ * out->source_file (may be NULL); sha256 is of the text's bytes. */
+bd_status bd_input_parse(const char *text, const char *name, bd_model *out,
+                         bd_error *err);
+
+/* SHA-256 of n bytes as 64 lower-case hex digits + NUL into hex[65].
+ * Ref: FIPS 180-4 (same algorithm as FIPS 180-2). */
+void bd_input_sha256_hex(const void *data, size_t n, char hex[65]);
+
+/* The keys accepted in one object of the input, NULL-terminated, for tools
+ * and for the test that keeps the schema in step with the reader.  object is
+ * one of the names returned by bd_input_key_object(i) for i = 0, 1, ...
+ * until it returns NULL ("$", "$.project", "$.bridge", "section.direct",
+ * "section.slab", ...).  NULL for an unknown name. */
+const char *const *bd_input_keys(const char *object);
+const char *bd_input_key_object(size_t i);
+
+#endif

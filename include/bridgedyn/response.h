@@ -1,0 +1,112 @@
+/* bridgedyn/response.h - bridge responses at sections and the DAF.
+ *
+ * A bd_response holds a grid of sections along the bridge and, for each, the
+ * influence lines (deflection, moment) and modal values needed to turn modal
+ * coordinates q_i(t) plus the current point forces into total responses.
+ *
+ * Method ("static + dynamic correction", Ref: [GonzalezSchmidt2017] eq. (14)-(15)):
+ *   R(x,t) = R_static(x; forces at t) + sum_i R_i(x) (q_i(t) - q_i^s(t)),
+ *   q_i^s = sum_j F_j phi_i(x_j) / w_i^2,
+ * where R_static is exact (influence lines) and R_i is the modal response
+ * (phi_i for deflection, -EI phi_i'' for moment).  With all modes this equals
+ * the modal sum; with few modes it converges much faster for moments.
+ * Support reactions (shear at the supports) are tracked the same way.
+ *
+ * DAF definitions (stated in every output):
+ *   daf_* at the section of maximum static response (DAmF of [GonzalezSchmidt2017]):
+ *       max_t R(x*, t) / max_pos R_static(x*),  x* = argmax_x max_pos R_static(x);
+ *   fdaf_* anywhere: max_{x,t} R(x,t) / max_{x,pos} R_static(x) (FDAmF).
+ * The static maxima are exact (bd_influence_extreme with the static axle
+ * loads), not sampled from the time steps.  The time window is whatever the
+ * caller records: the moving-force and VBI solvers record from the first axle's
+ * entry until the last axle leaves, plus an optional free-vibration time.
+ *
+ * Ownership: bd_response_alloc allocates; bd_response_free (NULL-safe).
+ * The bd_modes passed in must outlive the bd_response.  Not thread-safe: use
+ * one bd_response per thread.  bd_response_record does not allocate.
+ */
+#ifndef BRIDGEDYN_RESPONSE_H
+#define BRIDGEDYN_RESPONSE_H
+
+#include <stddef.h>
+
+#include "bridgedyn/error.h"
+#include "bridgedyn/influence.h"
+#include "bridgedyn/modes.h"
+
+typedef struct bd_response bd_response;
+
+typedef struct {
+  size_t sections_per_span;  /* uniform grid per span incl. ends (default 40) */
+  size_t elements_per_span;  /* influence-line mesh (default 40) */
+} bd_response_params;
+
+bd_response_params bd_response_params_default(void);
+
+/* Grid: sections_per_span equal divisions of every span (end points
+ * included once), plus the extra sections x_extra[n_extra] [m] (output
+ * sections asked for by the user; may be NULL). */
+bd_status bd_response_alloc(const bd_modes *m, const bd_response_params *p,
+                            const double *x_extra, size_t n_extra,
+                            bd_response **out, bd_error *err);
+void bd_response_free(bd_response *r);
+
+size_t bd_response_sections(const bd_response *r);
+double bd_response_section_x(const bd_response *r, size_t s); /* [m] */
+/* Index of the grid section closest to x. */
+size_t bd_response_find(const bd_response *r, double x);
+
+/* Forget recorded maxima (start of a new crossing). */
+void bd_response_reset(bd_response *r);
+
+/* Record one instant t [s]: modal coordinates q[n_modes] [m kg^1/2] and
+ * n_forces point forces force[j] [N, downward] at x_force[j] [m]; forces off
+ * the bridge are ignored.  Updates the running maxima/minima and the "current"
+ * values.  No allocation. */
+void bd_response_record(bd_response *r, double t, const double *q,
+                        size_t n_forces, const double *x_force,
+                        const double *force);
+
+/* Current (last recorded) values at section s. */
+double bd_response_current_deflection(const bd_response *r, size_t s); /* [m] */
+double bd_response_current_moment(const bd_response *r, size_t s);     /* [N m] */
+/* Current reaction at support k (positive upward) [N]. */
+double bd_response_current_reaction(const bd_response *r, size_t k);
+
+typedef struct {
+  /* deflection [m] */
+  double static_max_deflection;  /* max over sections and positions */
+  double x_static_deflection;    /* section of it [m] */
+  double dynamic_max_deflection; /* max over t at that section */
+  double t_dynamic_deflection;   /* [s] */
+  double daf_deflection;         /* ratio [-] */
+  double fdaf_deflection;        /* max anywhere / static max anywhere */
+  double x_fdaf_deflection;      /* [m] */
+  /* sagging moment [N m] */
+  double static_max_moment;
+  double x_static_moment;
+  double dynamic_max_moment;
+  double t_dynamic_moment;
+  double daf_moment;   /* DAmF */
+  double fdaf_moment;  /* FDAmF */
+  double x_fdaf_moment;
+  /* hogging moment (continuous spans; 0 when none) [N m, negative] */
+  double static_min_moment;
+  double x_static_min_moment;
+  double dynamic_min_moment;
+  double daf_hogging;
+  /* largest support reaction (end shear) [N] */
+  double static_max_reaction;
+  size_t support_static_reaction;
+  double dynamic_max_reaction;
+  double daf_reaction;
+} bd_daf;
+
+/* Combine the recorded dynamic maxima with the exact static extremes of the
+ * vehicle with static axle loads force[j] at offset[j] (see influence.h).
+ * Non-finite or zero static maxima give daf = 0 and BD_ERR_NUMERIC. */
+bd_status bd_response_daf(const bd_response *r, const double *force,
+                          const double *offset, size_t n_axles, bd_daf *out,
+                          bd_error *err);
+
+#endif

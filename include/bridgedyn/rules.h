@@ -1,0 +1,42 @@
+/* bridgedyn/rules.h - loading the design-code provisions from rules/.
+ *
+ * bd_rules_load reads every DIR/codes/NAME.json (in name order), validates each
+ * provision (errors name the file and the JSON path, code BD_ERR_RULES) and
+ * keeps the SHA-256 of every file for the report.  Format: see
+ * rules/README.md.  Ownership: *out allocated, bd_rules_free (NULL-safe);
+ * provisions are owned by the bd_rules.
+ */
+#ifndef BRIDGEDYN_RULES_H
+#define BRIDGEDYN_RULES_H
+
+#include <stddef.h>
+
+#include "bridgedyn/error.h"
+#include "bridgedyn/provision.h"
+
+typedef struct bd_rules bd_rules;
+
+/* The rules directory compiled in (the source tree's rules/), unless the
+ * environment variable BRIDGEDYN_RULES names another. */
+const char *bd_rules_default_dir(void);
+
+bd_status bd_rules_load(const char *dir, bd_rules **out, bd_error *err);
+void bd_rules_free(bd_rules *r);
+
+size_t bd_rules_count(const bd_rules *r);
+const bd_provision *bd_rules_get(const bd_rules *r, size_t i);
+/* NULL when absent. */
+const bd_provision *bd_rules_find(const bd_rules *r, const char *id);
+
+size_t bd_rules_file_count(const bd_rules *r);
+const char *bd_rules_file_name(const bd_rules *r, size_t i);   /* relative to dir */
+const char *bd_rules_file_sha256(const bd_rules *r, size_t i); /* hex */
+const char *bd_rules_file_edition(const bd_rules *r, size_t i);
+
+/* Parse one rules document (text) into r (appending); `name` for messages. */
+bd_status bd_rules_parse(bd_rules *r, const char *text, const char *name,
+                         bd_error *err);
+/* An empty set (for bd_rules_parse in tests). */
+bd_rules *bd_rules_alloc(void);
+
+#endif

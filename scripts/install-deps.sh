@@ -1,0 +1,19 @@
+#!/bin/sh
+# Installs what bridgedyn needs to build, test and render on a fresh Debian
+# machine (run as root).  Idempotent: installs only what is missing.
+set -eu
+PKGS="build-essential cmake pkg-config libcjson-dev libgsl-dev libhpdf-dev libudunits2-dev \
+python3 python3-jsonschema qpdf poppler-utils fonts-dejavu-core"
+missing=""
+for p in $PKGS; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+  echo "install-deps: installing:$missing"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  # shellcheck disable=SC2086
+  apt-get install -y -qq --no-install-recommends $missing
+else
+  echo "install-deps: all dependencies present"
+fi

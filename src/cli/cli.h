@@ -1,0 +1,52 @@
+/* cli.h - private interface between the CLI's command files.
+ *
+ * The CLI is the only layer with main, argv, stdout/stderr and exit.  Each
+ * command is one file (cmd_*.c) with a function int cmd_NAME(argc, argv)
+ * returning the process exit code (README, "Exit codes").
+ */
+#ifndef BD_CLI_H
+#define BD_CLI_H
+
+#include <stddef.h>
+
+#include "bridgedyn/error.h"
+#include "bridgedyn/jdoc.h"
+#include "bridgedyn/model.h"
+
+/* Options common to the commands. */
+typedef struct {
+  const char *input;     /* the bridge file */
+  const char *json_out;  /* --json OUT */
+  const char *csv_out;   /* --csv HISTORY */
+  const char *pdf_out;   /* -o SHEET.pdf */
+  const char *rules_dir; /* --rules DIR */
+  const char *template_name; /* --template NAME */
+  double history_speed;  /* --history-speed V [m/s] (0: the critical speed) */
+  int quiet;             /* --quiet */
+  int threads;           /* --threads N (0: OpenMP default) */
+} cli_options;
+
+/* Parse argv after the command name.  Returns 0 or an exit code (usage
+ * error printed).  `allowed` lists the options the command takes, e.g.
+ * "json,csv,quiet". */
+int cli_parse(int argc, char **argv, const char *command, const char *allowed,
+              cli_options *o);
+
+/* Print "bridgedyn: <file>: <path>: <message>" on stderr; returns the exit code. */
+int cli_fail(const bd_error *err);
+int cli_usage_error(const char *command, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
+/* Load the input file into a heap-allocated model (free with free()). */
+bd_model *cli_load_model(const char *path, bd_error *err);
+
+/* Add the "program" block (name, version, command, input file + checksum). */
+void cli_add_program(bd_jdoc *d, const char *command, const bd_model *m);
+
+/* Write d to path (atomically) or report; returns an exit code. */
+int cli_write_json(bd_jdoc *d, const char *path);
+
+int cmd_frequency(int argc, char **argv);
+int cmd_simulate(int argc, char **argv);
+
+#endif

@@ -1,0 +1,309 @@
+/* cmd_simulate.c - `bridgedyn simulate FILE [--json OUT] [--csv HISTORY]`:
+ * the DAF of the vehicle over every speed of the input.
+ *
+ * Speeds run in parallel (OpenMP) with one bd_response per thread; results
+ * are stored by speed index, so the output does not depend on the number of
+ * threads.  The history CSV reruns the chosen speed (the critical one unless
+ * --history-speed is given) with a callback.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "bridgedyn/modes.h"
+#include "bridgedyn/moving_force.h"
+#include "bridgedyn/response.h"
+#include "cli.h"
+
+static const char *const daf_definition =
+    "daf_* = max over time of the total response at the section of the largest static "
+    "response / that static maximum (DAmF); fdaf_* = max over time and sections of the total "
+    "response / max static response anywhere (FDAmF). Static maxima are exact (influence lines, "
+    "static axle loads, all vehicle positions). Time window: from the front axle's entry until "
+    "the last axle leaves, plus the free-vibration time. Deflection positive downward, moment "
+    "positive sagging.";
+
+typedef struct {
+  const bd_model *md;
+  const bd_modes *modes;
+  bd_mf_params mf;
+  bd_response_params rp;
+} sim_setup;
+
+static bd_mf_params mf_params(const bd_analysis *a) {
+  bd_mf_params p = bd_mf_params_default();
+  if (a->dt > 0) p.dt = a->dt;
+  if (a->steps_per_crossing > 0) p.steps_per_crossing = a->steps_per_crossing;
+  if (a->mode_fraction > 0) p.mode_fraction = a->mode_fraction;
+  p.free_vibration_time = a->free_vibration_time;
+  return p;
+}
+
+static bd_status alloc_response(const sim_setup *s, bd_response **r, bd_error *err) {
+  return bd_response_alloc(s->modes, &s->rp, s->md->analysis.output_section,
+                           s->md->analysis.n_output_sections, r, err);
+}
+
+static bd_status run_one(const sim_setup *s, bd_response *r, double v,
+                         bd_history_fn h, void *ctx, bd_mf_result *out, bd_error *err) {
+  const bd_force_vehicle *veh = &s->md->vehicle;
+  return bd_moving_force_run(s->modes, r, veh->load, veh->offset, veh->n_axles, v, &s->mf, h,
+                             ctx, out, err);
+}
+
+/* All speeds; first error (lowest speed index) wins. */
+static bd_status run_sweep(const sim_setup *s, bd_mf_result *res, bd_error *err) {
+  size_t n = s->md->speeds.n;
+  bd_status *st = calloc(n, sizeof *st);
+  bd_error *errs = calloc(n, sizeof *errs);
+  if (!st || !errs) {
+    free(st);
+    free(errs);
+    return bd_error_set(err, BD_ERR_NOMEM, "simulate", "out of memory");
+  }
+#pragma omp parallel
+  {
+    bd_response *r = NULL;
+    bd_error aerr;
+    bd_error_init(&aerr);
+    bd_status ast = alloc_response(s, &r, &aerr);
+#pragma omp for schedule(dynamic)
+    for (long k = 0; k < (long)n; k++) {
+      bd_error_init(&errs[k]);
+      if (ast != BD_OK) {
+        errs[k] = aerr;
+        st[k] = ast;
+        continue;
+      }
+      st[k] = run_one(s, r, s->md->speeds.v[k], NULL, NULL, &res[k], &errs[k]);
+    }
+    bd_response_free(r);
+  }
+  bd_status out = BD_OK;
+  for (size_t k = 0; k < n && out == BD_OK; k++)
+    if (st[k] != BD_OK) {
+      *err = errs[k];
+      out = st[k];
+    }
+  free(st);
+  free(errs);
+  return out;
+}
+
+typedef struct {
+  size_t i_defl, i_moment; /* speed indices of the largest DAFs */
+} sweep_max;
+
+static sweep_max find_max(const bd_mf_result *res, size_t n) {
+  sweep_max m = {0, 0};
+  for (size_t k = 1; k < n; k++) {
+    if (res[k].daf.daf_deflection > res[m.i_defl].daf.daf_deflection) m.i_defl = k;
+    if (res[k].daf.daf_moment > res[m.i_moment].daf.daf_moment) m.i_moment = k;
+  }
+  return m;
+}
+
+static double total_load(const bd_force_vehicle *v) {
+  double w = 0.0;
+  for (size_t j = 0; j < v->n_axles; j++) w += v->load[j];
+  return w;
+}
+
+static void print_table(const bd_model *md, const bd_mf_result *res, sweep_max mx) {
+  size_t n = md->speeds.n;
+  printf("Moving constant forces (%zu axle%s, %.1f kN total), no interaction\n",
+         md->vehicle.n_axles, md->vehicle.n_axles > 1 ? "s" : "",
+         1e-3 * total_load(&md->vehicle));
+  printf("  %9s %9s %12s %12s %8s %8s %8s %8s\n", "v [m/s]", "v [km/h]", "w_stat [mm]",
+         "w_dyn [mm]", "DAF_w", "DAF_M", "FDAF_w", "FDAF_M");
+  for (size_t k = 0; k < n; k++) {
+    const bd_daf *d = &res[k].daf;
+    printf("  %9.3f %9.2f %12.4f %12.4f %8.4f %8.4f %8.4f %8.4f\n", res[k].speed,
+           3.6 * res[k].speed, 1e3 * d->static_max_deflection, 1e3 * d->dynamic_max_deflection,
+           d->daf_deflection, d->daf_moment, d->fdaf_deflection, d->fdaf_moment);
+  }
+  printf("Maximum deflection DAF %.4f at %.3f m/s (%.2f km/h): critical speed\n",
+         res[mx.i_defl].daf.daf_deflection, res[mx.i_defl].speed, 3.6 * res[mx.i_defl].speed);
+  printf("Maximum moment DAF (DAmF) %.4f at %.3f m/s (%.2f km/h)\n",
+         res[mx.i_moment].daf.daf_moment, res[mx.i_moment].speed, 3.6 * res[mx.i_moment].speed);
+}
+
+static void json_daf(bd_jdoc *d, bd_jnode *o, const bd_daf *x) {
+  bd_jdoc_add_number(d, o, "static_max_deflection", x->static_max_deflection);
+  bd_jdoc_add_number(d, o, "x_static_deflection", x->x_static_deflection);
+  bd_jdoc_add_number(d, o, "dynamic_max_deflection", x->dynamic_max_deflection);
+  bd_jdoc_add_number(d, o, "t_dynamic_deflection", x->t_dynamic_deflection);
+  bd_jdoc_add_number(d, o, "daf_deflection", x->daf_deflection);
+  bd_jdoc_add_number(d, o, "fdaf_deflection", x->fdaf_deflection);
+  bd_jdoc_add_number(d, o, "x_fdaf_deflection", x->x_fdaf_deflection);
+  bd_jdoc_add_number(d, o, "static_max_moment", x->static_max_moment);
+  bd_jdoc_add_number(d, o, "x_static_moment", x->x_static_moment);
+  bd_jdoc_add_number(d, o, "dynamic_max_moment", x->dynamic_max_moment);
+  bd_jdoc_add_number(d, o, "t_dynamic_moment", x->t_dynamic_moment);
+  bd_jdoc_add_number(d, o, "daf_moment", x->daf_moment);
+  bd_jdoc_add_number(d, o, "fdaf_moment", x->fdaf_moment);
+  bd_jdoc_add_number(d, o, "x_fdaf_moment", x->x_fdaf_moment);
+  if (x->static_min_moment < 0.0) {
+    bd_jdoc_add_number(d, o, "static_min_moment", x->static_min_moment);
+    bd_jdoc_add_number(d, o, "x_static_min_moment", x->x_static_min_moment);
+    bd_jdoc_add_number(d, o, "dynamic_min_moment", x->dynamic_min_moment);
+    bd_jdoc_add_number(d, o, "daf_hogging", x->daf_hogging);
+  }
+  bd_jdoc_add_number(d, o, "static_max_reaction", x->static_max_reaction);
+  bd_jdoc_add_int(d, o, "support_static_reaction", (long)x->support_static_reaction);
+  bd_jdoc_add_number(d, o, "dynamic_max_reaction", x->dynamic_max_reaction);
+  bd_jdoc_add_number(d, o, "daf_reaction", x->daf_reaction);
+}
+
+static void json_result(bd_jdoc *d, const bd_model *md, const bd_modes *m,
+                        const bd_mf_result *res, sweep_max mx) {
+  bd_jnode *a = bd_jdoc_add_object(d, NULL, "analysis");
+  bd_jdoc_add_string(d, a, "model", "moving constant forces (no interaction)");
+  bd_jdoc_add_string(d, a, "modes_method",
+                     bd_modes_method_used(m) == BD_MODES_CLOSED_FORM ? "closed_form" : "fe");
+  bd_jdoc_add_int(d, a, "modes", (long)bd_modes_count(m));
+  bd_jdoc_add_number(d, a, "f1", bd_modes_frequency(m, 0));
+  bd_jdoc_add_number(d, a, "damping_ratio", md->bridge.damping_ratio);
+  bd_jdoc_add_number(d, a, "free_vibration_time", md->analysis.free_vibration_time);
+  bd_jdoc_add_string(d, a, "daf_definition", daf_definition);
+  bd_jnode *arr = bd_jdoc_add_array(d, NULL, "results");
+  for (size_t k = 0; k < md->speeds.n; k++) {
+    bd_jnode *o = bd_jdoc_add_object(d, arr, NULL);
+    bd_jdoc_add_number(d, o, "speed", res[k].speed);
+    bd_jdoc_add_number(d, o, "alpha",
+                       res[k].speed / (2.0 * md->bridge.span[0] * bd_modes_frequency(m, 0)));
+    bd_jdoc_add_number(d, o, "dt", res[k].dt);
+    bd_jdoc_add_int(d, o, "steps", (long)res[k].steps);
+    json_daf(d, o, &res[k].daf);
+  }
+  bd_jnode *x = bd_jdoc_add_object(d, NULL, "max");
+  bd_jdoc_add_number(d, x, "daf_deflection", res[mx.i_defl].daf.daf_deflection);
+  bd_jdoc_add_number(d, x, "speed_deflection", res[mx.i_defl].speed);
+  bd_jdoc_add_number(d, x, "daf_moment", res[mx.i_moment].daf.daf_moment);
+  bd_jdoc_add_number(d, x, "speed_moment", res[mx.i_moment].speed);
+  bd_jdoc_add_number(d, NULL, "critical_speed", res[mx.i_defl].speed);
+  bd_jdoc_add_string(d, NULL, "critical_speed_definition",
+                     "speed of the largest deflection DAF over the speeds analysed");
+}
+
+/* ---- time-history CSV ---- */
+
+typedef struct {
+  FILE *f;
+  const bd_model *md;
+  size_t n_out;
+  size_t sec[BD_MAX_OUTPUT_SECTIONS + BD_MAX_SPANS];
+} csv_ctx;
+
+static void csv_row(void *ctx, double t, const double *q, size_t n_forces,
+                    const double *x_force, const double *force, const bd_response *r) {
+  csv_ctx *c = ctx;
+  (void)q;
+  fprintf(c->f, "%.6f,%.4f", t, n_forces ? x_force[0] : 0.0);
+  for (size_t k = 0; k < c->n_out; k++)
+    fprintf(c->f, ",%.9e,%.6e", bd_response_current_deflection(r, c->sec[k]),
+            bd_response_current_moment(r, c->sec[k]));
+  for (size_t j = 0; j < n_forces; j++) fprintf(c->f, ",%.6e", force[j]);
+  fprintf(c->f, "\n");
+}
+
+static void csv_sections(csv_ctx *c, const bd_response *r) {
+  const bd_model *md = c->md;
+  c->n_out = 0;
+  for (size_t k = 0; k < md->analysis.n_output_sections; k++)
+    c->sec[c->n_out++] = bd_response_find(r, md->analysis.output_section[k]);
+  if (c->n_out) return;
+  for (size_t s = 0; s < md->bridge.n_spans; s++)
+    c->sec[c->n_out++] =
+        bd_response_find(r, bd_bridge_support_x(&md->bridge, s) + 0.5 * md->bridge.span[s]);
+}
+
+static void csv_header(csv_ctx *c, const bd_response *r) {
+  fprintf(c->f, "# bridgedyn time history: deflection [m] positive down, moment [N m] sagging "
+                "positive, axle forces [N]\n");
+  fprintf(c->f, "t_s,x_front_m");
+  for (size_t k = 0; k < c->n_out; k++) {
+    double x = bd_response_section_x(r, c->sec[k]);
+    fprintf(c->f, ",w_at_%.3fm_m,M_at_%.3fm_Nm", x, x);
+  }
+  for (size_t j = 0; j < c->md->vehicle.n_axles; j++) fprintf(c->f, ",F_axle%zu_N", j + 1);
+  fprintf(c->f, "\n");
+}
+
+static int write_history(const sim_setup *s, double v, const char *path) {
+  bd_error err;
+  bd_error_init(&err);
+  char tmp[4200];
+  snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long)getpid());
+  csv_ctx c = {fopen(tmp, "w"), s->md, 0, {0}};
+  if (!c.f) {
+    bd_error_set(&err, BD_ERR_IO, path, "cannot write the history file");
+    return cli_fail(&err);
+  }
+  bd_response *r = NULL;
+  bd_mf_result res;
+  bd_status st = alloc_response(s, &r, &err);
+  if (st == BD_OK) {
+    csv_sections(&c, r);
+    csv_header(&c, r);
+    st = run_one(s, r, v, csv_row, &c, &res, &err);
+  }
+  bd_response_free(r);
+  if (fclose(c.f) != 0 && st == BD_OK) st = bd_error_set(&err, BD_ERR_IO, path, "write failed");
+  if (st == BD_OK && rename(tmp, path) != 0)
+    st = bd_error_set(&err, BD_ERR_IO, path, "cannot rename the history file into place");
+  if (st != BD_OK) {
+    remove(tmp);
+    return cli_fail(&err);
+  }
+  return 0;
+}
+
+static int finish(const cli_options *o, const sim_setup *s, const bd_mf_result *res) {
+  sweep_max mx = find_max(res, s->md->speeds.n);
+  if (!o->quiet) print_table(s->md, res, mx);
+  int rc = 0;
+  if (o->json_out) {
+    bd_jdoc *d = bd_jdoc_alloc();
+    cli_add_program(d, "simulate", s->md);
+    json_result(d, s->md, s->modes, res, mx);
+    rc = cli_write_json(d, o->json_out);
+    bd_jdoc_free(d);
+  }
+  if (rc == 0 && o->csv_out) {
+    double v = o->history_speed > 0 ? o->history_speed : res[mx.i_defl].speed;
+    rc = write_history(s, v, o->csv_out);
+  }
+  return rc;
+}
+
+int cmd_simulate(int argc, char **argv) {
+  cli_options o;
+  int rc = cli_parse(argc, argv, "simulate", "json,csv,history-speed,threads,quiet", &o);
+  if (rc) return rc;
+  bd_error err;
+  bd_error_init(&err);
+  bd_model *md = cli_load_model(o.input, &err);
+  if (!md) return cli_fail(&err);
+  sim_setup s = {md, NULL, mf_params(&md->analysis), bd_response_params_default()};
+  if (md->analysis.sections_per_span) s.rp.sections_per_span = md->analysis.sections_per_span;
+  if (md->analysis.elements_per_span) s.rp.elements_per_span = md->analysis.elements_per_span;
+  bd_modes_params mp = bd_modes_params_default();
+  mp.n_modes = md->analysis.n_modes;
+  mp.elements_per_span = md->analysis.elements_per_span;
+  mp.method = (bd_modes_method)md->analysis.modes_method;
+  bd_modes *modes = NULL;
+  bd_mf_result *res = calloc(md->speeds.n ? md->speeds.n : 1, sizeof *res);
+  bd_status st = res ? bd_modes_solve(&md->bridge, &mp, &modes, &err)
+                     : bd_error_set(&err, BD_ERR_NOMEM, "simulate", "out of memory");
+  s.modes = modes;
+  if (st == BD_OK) st = run_sweep(&s, res, &err);
+  rc = st == BD_OK ? finish(&o, &s, res) : cli_fail(&err);
+  free(res);
+  bd_modes_free(modes);
+  free(md);
+  return rc;
+}

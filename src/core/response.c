@@ -1,0 +1,482 @@
+/* response.c - total bridge responses at a grid of sections, running extremes
+ * and the dynamic amplification factors (DAmF, FDAmF).
+ *
+ * Method: "static + dynamic correction" (Ref: [GonzalezSchmidt2017] eq. (14)-(15),
+ * there for strain; here for any response R):
+ *   R(x,t) = R_static(x; forces at t) + sum_i R_i(x) (q_i(t) - q_i^s(t)),
+ *   q_i^s  = sum_j F_j phi_i(x_j) / w_i^2,
+ * R_static from exact influence lines (influence.h), R_i the modal response of
+ * mode i per unit modal coordinate:
+ *   deflection  R_i = phi_i(x),
+ *   moment      R_i = -EI phi_i''(x)  (bd_modes_moment),
+ *   reaction    r_ik = w_i^2 * integral m(a) phi_i(a) RIL_k(a) da.
+ * The reaction choice: a deflected shape q phi_i is held in static equilibrium
+ * by the distributed load q w_i^2 m phi_i (EI phi'''' = w^2 m phi), whose
+ * reaction at support k is the integral of that load times the exact reaction
+ * influence line RIL_k.  This uses only phi (not phi''', which is piecewise
+ * constant and poor for Hermite FE modes); for sine modes it equals the jump of
+ * the modal shear EI phi''' at the support exactly (tested).  The integral is a
+ * fixed Gauss-Legendre rule on every grid interval (split at segment ends);
+ * FE shapes have curvature jumps at element nodes inside the intervals, which
+ * limits it to ~1e-8 relative (tests/test_response.c), ample for a response.
+ *
+ * DAF definitions: see response.h.  The static extremes come from
+ * bd_influence_extreme with the static axle loads (exact, not sampled).
+ */
+#include "bridgedyn/response.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_integration.h>
+
+#include "bridgedyn/bridge.h"
+
+/* Gauss-Legendre points per grid interval for the modal reactions: the
+ * integrand is smooth on each interval (sine modes or cubic FE shapes times a
+ * cubic influence line) and 10 points integrate polynomials of degree 19. */
+#define BD_RESPONSE_GAUSS_POINTS 10
+/* Two sections closer than this fraction of the bridge length are one. */
+#define BD_RESPONSE_MERGE_REL 1e-9
+/* A static hogging moment smaller in magnitude than this fraction of the
+ * sagging maximum is treated as "no hogging" (simple spans give exactly 0,
+ * rounding gives ~1e-16). */
+#define BD_RESPONSE_HOGGING_REL 1e-9
+
+typedef struct {
+  double max, t_max, min, t_min;
+} bd_track;
+
+struct bd_response {
+  const bd_modes *m;
+  const bd_bridge *b;
+  size_t nm, ns, nsup;
+  double length;   /* [m] */
+  double *x;       /* ns section positions [m], ascending */
+  bd_influence *il_w, *il_m, *il_r;
+  double *phi_s;   /* ns x nm modal deflections [kg^-1/2] */
+  double *mom_s;   /* ns x nm modal moments [N m per unit q] */
+  double *reac_s;  /* nsup x nm modal reactions [N per unit q] */
+  double *inv_w2;  /* nm: 1/w_i^2 [s^2] */
+  double *phi_buf; /* nm work */
+  double *dq;      /* nm work: q - q^s */
+  double *cur_w, *cur_m, *cur_r; /* current values */
+  bd_track *tr_w, *tr_m, *tr_r;  /* running extremes */
+  size_t n_recorded;
+};
+
+bd_response_params bd_response_params_default(void) {
+  bd_response_params p;
+  p.sections_per_span = 40;
+  p.elements_per_span = 40;
+  return p;
+}
+
+static int cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* Grid positions: equal divisions of each span plus extras, sorted, merged.
+ * Returns the count; xs must hold n_spans*spp + 1 + n_extra entries. */
+static size_t build_grid(const bd_bridge *b, size_t spp, const double *x_extra,
+                         size_t n_extra, double *xs) {
+  size_t n = 0;
+  for (size_t k = 0; k < b->n_spans; k++) {
+    double x0 = bd_bridge_support_x(b, k), len = b->span[k];
+    for (size_t i = (k == 0 ? 0 : 1); i <= spp; i++)
+      xs[n++] = x0 + len * (double)i / (double)spp;
+  }
+  xs[n - 1] = bd_bridge_length(b); /* exact right end */
+  for (size_t e = 0; e < n_extra; e++) xs[n++] = x_extra[e];
+  qsort(xs, n, sizeof *xs, cmp_double);
+  double tol = BD_RESPONSE_MERGE_REL * bd_bridge_length(b);
+  size_t w = 1;
+  for (size_t i = 1; i < n; i++)
+    if (xs[i] - xs[w - 1] > tol) xs[w++] = xs[i];
+  return w;
+}
+
+void bd_response_free(bd_response *r) {
+  if (!r) return;
+  bd_influence_free(r->il_w);
+  bd_influence_free(r->il_m);
+  bd_influence_free(r->il_r);
+  free(r->x);
+  free(r->phi_s);
+  free(r->mom_s);
+  free(r->reac_s);
+  free(r->inv_w2);
+  free(r->phi_buf);
+  free(r->dq);
+  free(r->cur_w);
+  free(r->cur_m);
+  free(r->cur_r);
+  free(r->tr_w);
+  free(r->tr_m);
+  free(r->tr_r);
+  free(r);
+}
+
+/* Modal reactions r_ik = w_i^2 int m phi_i RIL_k (see the file comment). */
+static bd_status modal_reactions(bd_response *r, bd_error *err) {
+  gsl_integration_glfixed_table *gl =
+      gsl_integration_glfixed_table_alloc(BD_RESPONSE_GAUSS_POINTS);
+  if (!gl)
+    return bd_error_set(err, BD_ERR_NOMEM, "bd_response_alloc",
+                        "out of memory (Gauss-Legendre table)");
+  /* interval ends: grid sections plus segment boundaries */
+  memset(r->reac_s, 0, r->nsup * r->nm * sizeof *r->reac_s);
+  double seg_end[BD_MAX_SEGMENTS];
+  double acc = 0.0;
+  for (size_t g = 0; g < r->b->n_segments; g++) {
+    acc += r->b->segment[g].length;
+    seg_end[g] = acc;
+  }
+  size_t g = 0;
+  for (size_t s = 0; s + 1 < r->ns; s++) {
+    double a = r->x[s];
+    while (a < r->x[s + 1]) {
+      while (g + 1 < r->b->n_segments && seg_end[g] <= a) g++;
+      double bnd = r->x[s + 1]; /* split at a segment end inside the interval */
+      if (seg_end[g] > a && seg_end[g] < bnd) bnd = seg_end[g];
+      for (size_t p = 0; p < BD_RESPONSE_GAUSS_POINTS; p++) {
+        double xp, wp;
+        if (gsl_integration_glfixed_point(a, bnd, p, &xp, &wp, gl) != 0) {
+          gsl_integration_glfixed_table_free(gl);
+          return bd_error_set(err, BD_ERR_NUMERIC, "bd_response_alloc",
+                              "Gauss-Legendre point %zu on [%g, %g] m failed", p, a, bnd);
+        }
+        double mass = bd_bridge_segment_at(r->b, xp)->mass;
+        bd_modes_eval(r->m, xp, r->phi_buf, NULL, NULL);
+        for (size_t k = 0; k < r->nsup; k++) {
+          double ril = bd_influence_eval(r->il_r, k, xp);
+          for (size_t i = 0; i < r->nm; i++)
+            r->reac_s[k * r->nm + i] += wp * mass * r->phi_buf[i] * ril;
+        }
+      }
+      a = bnd;
+    }
+  }
+  gsl_integration_glfixed_table_free(gl);
+  for (size_t k = 0; k < r->nsup; k++)
+    for (size_t i = 0; i < r->nm; i++)
+      r->reac_s[k * r->nm + i] /= r->inv_w2[i];
+  return BD_OK;
+}
+
+static bd_status alloc_arrays(bd_response *r, size_t cap) {
+  size_t nm = r->nm, nsup = r->nsup;
+  r->x = malloc(cap * sizeof *r->x);
+  r->inv_w2 = malloc(nm * sizeof *r->inv_w2);
+  r->phi_buf = malloc(nm * sizeof *r->phi_buf);
+  r->dq = malloc(nm * sizeof *r->dq);
+  r->reac_s = malloc(nsup * nm * sizeof *r->reac_s);
+  r->cur_r = calloc(nsup, sizeof *r->cur_r);
+  r->tr_r = malloc(nsup * sizeof *r->tr_r);
+  return (r->x && r->inv_w2 && r->phi_buf && r->dq && r->reac_s && r->cur_r && r->tr_r)
+             ? BD_OK
+             : BD_ERR_NOMEM;
+}
+
+static bd_status alloc_section_arrays(bd_response *r) {
+  size_t ns = r->ns, nm = r->nm;
+  r->phi_s = malloc(ns * nm * sizeof *r->phi_s);
+  r->mom_s = malloc(ns * nm * sizeof *r->mom_s);
+  r->cur_w = calloc(ns, sizeof *r->cur_w);
+  r->cur_m = calloc(ns, sizeof *r->cur_m);
+  r->tr_w = malloc(ns * sizeof *r->tr_w);
+  r->tr_m = malloc(ns * sizeof *r->tr_m);
+  return (r->phi_s && r->mom_s && r->cur_w && r->cur_m && r->tr_w && r->tr_m)
+             ? BD_OK
+             : BD_ERR_NOMEM;
+}
+
+static bd_status check_alloc_input(const bd_modes *m, const bd_response_params *p,
+                                   const double *x_extra, size_t n_extra,
+                                   bd_error *err) {
+  const char *fn = "bd_response_alloc";
+  if (!m) return bd_error_set(err, BD_ERR_INPUT, fn, "modes must not be NULL");
+  if (bd_modes_count(m) == 0)
+    return bd_error_set(err, BD_ERR_INPUT, fn, "need at least 1 mode, got 0");
+  if (p->sections_per_span < 1)
+    return bd_error_set(err, BD_ERR_INPUT, fn,
+                        "sections_per_span must be >= 1, got %zu", p->sections_per_span);
+  if (n_extra > 0 && !x_extra)
+    return bd_error_set(err, BD_ERR_INPUT, fn, "x_extra is NULL with n_extra = %zu", n_extra);
+  double len = bd_modes_length(m);
+  for (size_t e = 0; e < n_extra; e++)
+    if (!(x_extra[e] >= 0.0 && x_extra[e] <= len))
+      return bd_error_set(err, BD_ERR_INPUT, fn,
+                          "extra section %zu must lie in [0, %g] m, got %g m", e, len,
+                          x_extra[e]);
+  return BD_OK;
+}
+
+bd_status bd_response_alloc(const bd_modes *m, const bd_response_params *p,
+                            const double *x_extra, size_t n_extra,
+                            bd_response **out, bd_error *err) {
+  const char *fn = "bd_response_alloc";
+  if (!out) return bd_error_set(err, BD_ERR_INPUT, fn, "out must not be NULL");
+  *out = NULL;
+  bd_response_params def = bd_response_params_default();
+  if (!p) p = &def;
+  bd_status st = check_alloc_input(m, p, x_extra, n_extra, err);
+  if (st != BD_OK) return st;
+
+  bd_response *r = calloc(1, sizeof *r);
+  if (!r) return bd_error_set(err, BD_ERR_NOMEM, fn, "out of memory");
+  r->m = m;
+  r->b = bd_modes_bridge(m);
+  r->nm = bd_modes_count(m);
+  r->nsup = r->b->n_spans + 1;
+  r->length = bd_bridge_length(r->b);
+  size_t cap = r->b->n_spans * p->sections_per_span + 1 + n_extra;
+  if (alloc_arrays(r, cap) != BD_OK) {
+    bd_response_free(r);
+    return bd_error_set(err, BD_ERR_NOMEM, fn, "out of memory (%zu sections)", cap);
+  }
+  r->ns = build_grid(r->b, p->sections_per_span, x_extra, n_extra, r->x);
+  if (alloc_section_arrays(r) != BD_OK) {
+    bd_response_free(r);
+    return bd_error_set(err, BD_ERR_NOMEM, fn, "out of memory (%zu sections)", r->ns);
+  }
+  for (size_t i = 0; i < r->nm; i++) {
+    double w = bd_modes_omega(m, i);
+    if (!(w > 0.0 && isfinite(w))) {
+      bd_response_free(r);
+      return bd_error_set(err, BD_ERR_NUMERIC, fn,
+                          "mode %zu: circular frequency must be > 0 rad/s, got %g rad/s",
+                          i + 1, w);
+    }
+    r->inv_w2[i] = 1.0 / (w * w);
+  }
+  double sup[BD_MAX_SPANS + 1];
+  for (size_t k = 0; k < r->nsup; k++) sup[k] = (double)k;
+  size_t eps = p->elements_per_span;
+  if ((st = bd_influence_alloc(r->b, BD_RESP_DEFLECTION, r->x, r->ns, eps, &r->il_w, err)) ||
+      (st = bd_influence_alloc(r->b, BD_RESP_MOMENT, r->x, r->ns, eps, &r->il_m, err)) ||
+      (st = bd_influence_alloc(r->b, BD_RESP_REACTION, sup, r->nsup, eps, &r->il_r, err))) {
+    bd_response_free(r);
+    return st;
+  }
+  for (size_t s = 0; s < r->ns; s++) {
+    bd_modes_eval(m, r->x[s], r->phi_s + s * r->nm, NULL, NULL);
+    bd_modes_moment(m, r->x[s], r->mom_s + s * r->nm);
+  }
+  if ((st = modal_reactions(r, err)) != BD_OK) {
+    bd_response_free(r);
+    return st;
+  }
+  bd_response_reset(r);
+  *out = r;
+  return BD_OK;
+}
+
+size_t bd_response_sections(const bd_response *r) { return r ? r->ns : 0; }
+
+double bd_response_section_x(const bd_response *r, size_t s) {
+  return (r && s < r->ns) ? r->x[s] : (double)NAN;
+}
+
+size_t bd_response_find(const bd_response *r, double x) {
+  if (!r || r->ns == 0) return 0;
+  size_t lo = 0, hi = r->ns - 1;
+  while (hi - lo > 1) { /* invariant: x[lo] <= x <= x[hi] or at the ends */
+    size_t mid = lo + (hi - lo) / 2;
+    if (r->x[mid] <= x) lo = mid;
+    else hi = mid;
+  }
+  return fabs(x - r->x[lo]) <= fabs(r->x[hi] - x) ? lo : hi;
+}
+
+static void track_reset(bd_track *t, size_t n) {
+  for (size_t i = 0; i < n; i++) {
+    t[i].max = -INFINITY;
+    t[i].min = INFINITY;
+    t[i].t_max = t[i].t_min = 0.0;
+  }
+}
+
+void bd_response_reset(bd_response *r) {
+  if (!r) return;
+  track_reset(r->tr_w, r->ns);
+  track_reset(r->tr_m, r->ns);
+  track_reset(r->tr_r, r->nsup);
+  r->n_recorded = 0;
+}
+
+static void track(bd_track *tr, double v, double t) {
+  if (v > tr->max) {
+    tr->max = v;
+    tr->t_max = t;
+  }
+  if (v < tr->min) {
+    tr->min = v;
+    tr->t_min = t;
+  }
+}
+
+static double dot(const double *a, const double *b, size_t n) {
+  double s = 0.0;
+  for (size_t i = 0; i < n; i++) s += a[i] * b[i];
+  return s;
+}
+
+void bd_response_record(bd_response *r, double t, const double *q, size_t n_forces,
+                        const double *x_force, const double *force) {
+  if (!r || !q) return;
+  size_t nm = r->nm;
+  memcpy(r->dq, q, nm * sizeof *q);
+  memset(r->cur_w, 0, r->ns * sizeof *r->cur_w);
+  memset(r->cur_m, 0, r->ns * sizeof *r->cur_m);
+  memset(r->cur_r, 0, r->nsup * sizeof *r->cur_r);
+  for (size_t j = 0; j < n_forces; j++) {
+    double xj = x_force[j], fj = force[j];
+    if (!(xj >= 0.0 && xj <= r->length) || fj == 0.0) continue; /* off the bridge */
+    bd_modes_eval(r->m, xj, r->phi_buf, NULL, NULL);
+    for (size_t i = 0; i < nm; i++) r->dq[i] -= fj * r->phi_buf[i] * r->inv_w2[i];
+    for (size_t s = 0; s < r->ns; s++) {
+      r->cur_w[s] += fj * bd_influence_eval(r->il_w, s, xj);
+      r->cur_m[s] += fj * bd_influence_eval(r->il_m, s, xj);
+    }
+    for (size_t k = 0; k < r->nsup; k++)
+      r->cur_r[k] += fj * bd_influence_eval(r->il_r, k, xj);
+  }
+  for (size_t s = 0; s < r->ns; s++) {
+    r->cur_w[s] += dot(r->phi_s + s * nm, r->dq, nm);
+    r->cur_m[s] += dot(r->mom_s + s * nm, r->dq, nm);
+    track(&r->tr_w[s], r->cur_w[s], t);
+    track(&r->tr_m[s], r->cur_m[s], t);
+  }
+  for (size_t k = 0; k < r->nsup; k++) {
+    r->cur_r[k] += dot(r->reac_s + k * nm, r->dq, nm);
+    track(&r->tr_r[k], r->cur_r[k], t);
+  }
+  r->n_recorded++;
+}
+
+double bd_response_current_deflection(const bd_response *r, size_t s) {
+  return (r && s < r->ns) ? r->cur_w[s] : (double)NAN;
+}
+double bd_response_current_moment(const bd_response *r, size_t s) {
+  return (r && s < r->ns) ? r->cur_m[s] : (double)NAN;
+}
+double bd_response_current_reaction(const bd_response *r, size_t k) {
+  return (r && k < r->nsup) ? r->cur_r[k] : (double)NAN;
+}
+
+/* ---- DAF ---------------------------------------------------------------- */
+
+static bd_status check_vehicle(const char *fn, const double *force, const double *offset,
+                               size_t n_axles, bd_error *err) {
+  if (n_axles == 0 || !force || !offset)
+    return bd_error_set(err, BD_ERR_INPUT, fn, "need at least 1 axle, got %zu", n_axles);
+  double total = 0.0;
+  for (size_t j = 0; j < n_axles; j++) {
+    if (!isfinite(force[j]))
+      return bd_error_set(err, BD_ERR_INPUT, fn, "axle %zu: load must be finite, got %g N",
+                          j + 1, force[j]);
+    if (!(offset[j] >= 0.0 && isfinite(offset[j])))
+      return bd_error_set(err, BD_ERR_INPUT, fn,
+                          "axle %zu: offset must be finite and >= 0 m, got %g m", j + 1,
+                          offset[j]);
+    total += fabs(force[j]);
+  }
+  if (!(total > 0.0))
+    return bd_error_set(err, BD_ERR_INPUT, fn,
+                        "total axle load must be > 0 N, got %g N", total);
+  return BD_OK;
+}
+
+/* The extremes of one response kind over all its sections. */
+typedef struct {
+  double smax; size_t s_max; /* largest static max and where */
+  double smin; size_t s_min; /* most negative static min and where */
+  double dmax; size_t s_dmax;/* largest recorded max anywhere */
+} bd_scan;
+
+static bd_scan scan_kind(const bd_influence *il, const bd_track *tr, size_t n,
+                         const double *force, const double *offset, size_t n_axles) {
+  bd_scan sc = {-INFINITY, 0, INFINITY, 0, -INFINITY, 0};
+  for (size_t s = 0; s < n; s++) {
+    bd_extreme e = bd_influence_extreme(il, s, force, offset, n_axles, 0.0);
+    if (e.max > sc.smax) {
+      sc.smax = e.max;
+      sc.s_max = s;
+    }
+    if (e.min < sc.smin) {
+      sc.smin = e.min;
+      sc.s_min = s;
+    }
+    if (tr[s].max > sc.dmax) {
+      sc.dmax = tr[s].max;
+      sc.s_dmax = s;
+    }
+  }
+  return sc;
+}
+
+static bd_status ratio(double num, double den, const char *what, double *out,
+                       bd_error *err) {
+  double q = num / den;
+  if (!(isfinite(num) && isfinite(den) && den != 0.0 && isfinite(q))) {
+    *out = 0.0;
+    return bd_error_set(err, BD_ERR_NUMERIC, "bd_response_daf",
+                        "%s: dynamic %g over static %g is not a finite ratio", what, num,
+                        den);
+  }
+  *out = q;
+  return BD_OK;
+}
+
+bd_status bd_response_daf(const bd_response *r, const double *force, const double *offset,
+                          size_t n_axles, bd_daf *out, bd_error *err) {
+  const char *fn = "bd_response_daf";
+  if (!out) return bd_error_set(err, BD_ERR_INPUT, fn, "out must not be NULL");
+  memset(out, 0, sizeof *out);
+  if (!r) return bd_error_set(err, BD_ERR_INPUT, fn, "response must not be NULL");
+  bd_status st = check_vehicle(fn, force, offset, n_axles, err);
+  if (st != BD_OK) return st;
+  if (r->n_recorded == 0)
+    return bd_error_set(err, BD_ERR_INPUT, fn, "no instant recorded (0 time steps)");
+
+  bd_status worst = BD_OK;
+  bd_scan w = scan_kind(r->il_w, r->tr_w, r->ns, force, offset, n_axles);
+  out->static_max_deflection = w.smax;
+  out->x_static_deflection = r->x[w.s_max];
+  out->dynamic_max_deflection = r->tr_w[w.s_max].max;
+  out->t_dynamic_deflection = r->tr_w[w.s_max].t_max;
+  out->x_fdaf_deflection = r->x[w.s_dmax];
+  if ((st = ratio(out->dynamic_max_deflection, w.smax, "deflection DAF",
+                  &out->daf_deflection, err)) != BD_OK) worst = st;
+  if ((st = ratio(w.dmax, w.smax, "deflection FDAF", &out->fdaf_deflection, err)) != BD_OK)
+    worst = st;
+
+  bd_scan mo = scan_kind(r->il_m, r->tr_m, r->ns, force, offset, n_axles);
+  out->static_max_moment = mo.smax;
+  out->x_static_moment = r->x[mo.s_max];
+  out->dynamic_max_moment = r->tr_m[mo.s_max].max;
+  out->t_dynamic_moment = r->tr_m[mo.s_max].t_max;
+  out->x_fdaf_moment = r->x[mo.s_dmax];
+  if ((st = ratio(out->dynamic_max_moment, mo.smax, "moment DAmF", &out->daf_moment, err)) !=
+      BD_OK) worst = st;
+  if ((st = ratio(mo.dmax, mo.smax, "moment FDAmF", &out->fdaf_moment, err)) != BD_OK)
+    worst = st;
+  if (mo.smin < -BD_RESPONSE_HOGGING_REL * fabs(mo.smax)) {
+    out->static_min_moment = mo.smin;
+    out->x_static_min_moment = r->x[mo.s_min];
+    out->dynamic_min_moment = r->tr_m[mo.s_min].min;
+    if ((st = ratio(out->dynamic_min_moment, mo.smin, "hogging DAF", &out->daf_hogging,
+                    err)) != BD_OK) worst = st;
+  }
+
+  bd_scan re = scan_kind(r->il_r, r->tr_r, r->nsup, force, offset, n_axles);
+  out->static_max_reaction = re.smax;
+  out->support_static_reaction = re.s_max;
+  out->dynamic_max_reaction = r->tr_r[re.s_max].max;
+  if ((st = ratio(out->dynamic_max_reaction, re.smax, "reaction DAF", &out->daf_reaction,
+                  err)) != BD_OK) worst = st;
+  return worst;
+}

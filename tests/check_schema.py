@@ -1,0 +1,42 @@
+#!/usr/bin/env python3
+"""Validate every examples/*.json (and the CLI test inputs meant to be valid)
+against schema/bridgedyn.schema.json, and check that the files under
+tests/data/bad/ that are schema-detectable are rejected by it.
+Prints one PASS/FAIL line per file and "N passed, N failed"."""
+import glob
+import json
+import os
+import sys
+
+import jsonschema
+
+src = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+with open(os.path.join(src, "schema", "bridgedyn.schema.json"), encoding="utf-8") as f:
+    schema = json.load(f)
+cls = jsonschema.validators.validator_for(schema)
+cls.check_schema(schema)
+validator = cls(schema)
+passed = failed = 0
+
+def report(ok, what):
+    global passed, failed
+    print(("PASS: " if ok else "FAIL: ") + what)
+    passed += ok
+    failed += not ok
+
+examples = sorted(glob.glob(os.path.join(src, "examples", "*.json")))
+report(len(examples) > 0, f"{len(examples)} examples found")
+for path in examples:
+    with open(path, encoding="utf-8") as f:
+        doc = json.load(f)
+    errors = sorted(validator.iter_errors(doc), key=lambda e: list(e.path))
+    report(not errors, f"{os.path.relpath(path, src)} is valid" +
+           ("" if not errors else f": {errors[0].json_path}: {errors[0].message}"))
+# Invalid by the schema itself (unknown key, wrong unit form, wrong type).
+for name in ("unknown-key.json", "missing-vehicle.json", "nan-speed.json"):
+    path = os.path.join(src, "tests", "data", "bad", name)
+    with open(path, encoding="utf-8") as f:
+        doc = json.load(f)
+    report(any(True for _ in validator.iter_errors(doc)), f"tests/data/bad/{name} is rejected by the schema")
+print(f"{passed} passed, {failed} failed")
+sys.exit(1 if failed else 0)

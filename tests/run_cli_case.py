@@ -1,0 +1,117 @@
+#!/usr/bin/env python3
+"""Run one CLI test case written as data (tests/cli/*.case).
+
+A case file is a list of directives, one per line ('#' starts a comment):
+  args: <arguments>          the bridgedyn command line ({out} = a fresh temp dir,
+                             {src} = the source tree)
+  stdin: <text>              optional text on standard input
+  exit: <n>                  expected exit code (documented in README)
+  stderr: <regex>            must match standard error (re.search, may repeat)
+  stdout: <regex>            must match standard output (may repeat)
+  no-stderr: <regex>         must NOT match standard error
+  no-stdout: <regex>         must NOT match standard output
+  file: <path>               the file must exist
+  nofile: <path>             the file must not exist (no partial output)
+  json: <path> <key.path> <value> [tol]
+                             a number in a JSON output within tol (absolute;
+                             default 0) or a string equal to value; key paths
+                             like results[0].daf_moment or max.speed
+  json-len: <path> <key.path> <n>   length of a JSON array
+  text: <path> <regex>       the text file matches (CSV headers and the like)
+  no-nan: <path>             the file holds no nan/inf
+Prints one PASS/FAIL line per check and "N passed, N failed".
+"""
+import json
+import math
+import os
+import re
+import shlex
+import subprocess
+import sys
+import tempfile
+
+def lookup(doc, path):
+    cur = doc
+    for part in re.findall(r"[^.\[\]]+|\[\d+\]", path):
+        if part.startswith("["):
+            cur = cur[int(part[1:-1])]
+        else:
+            cur = cur[part]
+    return cur
+
+def main():
+    exe, case = sys.argv[1], sys.argv[2]
+    src = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    out = tempfile.mkdtemp(prefix="bdcli_")
+    lines = []
+    with open(case, encoding="utf-8") as f:
+        for raw in f:
+            line = raw.strip()
+            if not line or line.startswith("#"):
+                continue
+            key, _, val = line.partition(":")
+            lines.append((key.strip(), val.strip().replace("{out}", out).replace("{src}", src)))
+    args = next((v for k, v in lines if k == "args"), "")
+    stdin = next((v for k, v in lines if k == "stdin"), None)
+    proc = subprocess.run([exe] + shlex.split(args), input=stdin, capture_output=True,
+                          text=True, cwd=src, timeout=280)
+    passed = failed = 0
+
+    def check(ok, what):
+        nonlocal passed, failed
+        print(("PASS: " if ok else "FAIL: ") + what)
+        if ok:
+            passed += 1
+        else:
+            failed += 1
+
+    for key, val in lines:
+        if key == "exit":
+            check(proc.returncode == int(val), f"exit code {proc.returncode} == {val}")
+        elif key in ("stderr", "stdout", "no-stderr", "no-stdout"):
+            stream = proc.stderr if key.endswith("stderr") else proc.stdout
+            found = re.search(val, stream, re.M) is not None
+            want = not key.startswith("no-")
+            check(found == want, f"{key} /{val}/")
+        elif key == "file":
+            check(os.path.isfile(val), f"file {val} exists")
+        elif key == "nofile":
+            check(not os.path.exists(val), f"no file {val}")
+        elif key in ("json", "json-len"):
+            parts = val.split()
+            try:
+                with open(parts[0], encoding="utf-8") as f:
+                    doc = json.load(f)
+                got = lookup(doc, parts[1])
+                if key == "json-len":
+                    check(len(got) == int(parts[2]), f"len({parts[1]}) = {len(got)} == {parts[2]}")
+                elif isinstance(got, str):
+                    check(got == parts[2], f"{parts[1]} = '{got}' == '{parts[2]}'")
+                else:
+                    tol = float(parts[3]) if len(parts) > 3 else 0.0
+                    exp = float(parts[2])
+                    check(math.isfinite(float(got)) and abs(float(got) - exp) <= tol,
+                          f"{parts[1]} = {got} == {exp} +- {tol}")
+            except Exception as e:  # missing file or key is a failure, with the reason
+                check(False, f"{key} {val}: {e!r}")
+        elif key == "text":
+            path, _, rx = val.partition(" ")
+            try:
+                with open(path, encoding="utf-8") as f:
+                    check(re.search(rx, f.read(), re.M) is not None, f"{path} matches /{rx}/")
+            except OSError as e:
+                check(False, f"text {path}: {e!r}")
+        elif key == "no-nan":
+            try:
+                with open(val, encoding="utf-8") as f:
+                    body = f.read()
+                check(re.search(r"\b(nan|inf|NaN|Infinity)\b", body) is None, f"{val} has no nan/inf")
+            except OSError as e:
+                check(False, f"no-nan {val}: {e!r}")
+    if failed:
+        sys.stdout.write("--- stdout ---\n" + proc.stdout[-3000:] + "\n--- stderr ---\n" + proc.stderr[-3000:] + "\n")
+    print(f"{passed} passed, {failed} failed")
+    sys.exit(0 if failed == 0 and passed > 0 else 1)
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,193 @@
+/* test_rules.c - the design-code provisions in rules/codes/ and their
+ * evaluation.  Reference values: CODES.md "Test vectors" (computed from the
+ * formulas there, printed to 3-4 digits: tolerance half a unit of the last
+ * printed digit) and hand evaluations written next to each check.
+ * Every provision id in rules/ must appear in this file (checked at the end). */
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_math.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bridgedyn/rules.h"
+#include "harness.h"
+
+static const bd_rules *R;
+
+static double eval(const char *id, const char *fn, double x_si) {
+  const bd_provision *p = bd_rules_find(R, id);
+  const bd_function *f = bd_provision_function(p, fn);
+  return f ? bd_function_eval_si(f, x_si, NULL) : (double)NAN;
+}
+
+static double param(const char *id, const char *name) {
+  double v = (double)NAN;
+  bd_provision_param(bd_rules_find(R, id), name, &v);
+  return v;
+}
+
+static void test_aasho(void) {
+  const double ft = 0.3048;
+  /* aasho.impact: CODES.md test vectors */
+  bd_test_abs(eval("aasho.impact", "I", 20 * ft), 0.30, 1e-12, "aasho.impact L = 20 ft (cap)");
+  bd_test_abs(eval("aasho.impact", "I", 40 * ft), 0.30, 1e-12, "aasho.impact L = 40 ft (cap)");
+  bd_test_abs(eval("aasho.impact", "I", 50 * ft), 0.2857, 5e-5, "aasho.impact L = 50 ft");
+  bd_test_abs(eval("aasho.impact", "I", 100 * ft), 0.2222, 5e-5, "aasho.impact L = 100 ft");
+  bd_test_abs(eval("aasho.impact", "I", 200 * ft), 0.1538, 5e-5, "aasho.impact L = 200 ft");
+  bd_test_abs(eval("aasho.impact", "I", 300 * ft), 0.1176, 5e-5, "aasho.impact L = 300 ft");
+  /* cap reached at 50/0.3 - 125 = 41.67 ft */
+  bd_test_abs(eval("aasho.impact", "I", 41.6667 * ft), 0.30, 1e-5, "aasho.impact cap at 41.67 ft");
+  /* aasho.culvert: 0-1 ft 30%, 1-2 ft 20%, 2-3 ft 10%, >= 3 ft 0 */
+  bd_test_abs(eval("aasho.culvert", "I", 0.5 * ft), 0.30, 1e-12, "aasho.culvert 0.5 ft");
+  bd_test_abs(eval("aasho.culvert", "I", 1.5 * ft), 0.20, 1e-12, "aasho.culvert 1.5 ft");
+  bd_test_abs(eval("aasho.culvert", "I", 2.5 * ft), 0.10, 1e-12, "aasho.culvert 2.5 ft");
+  bd_test_abs(eval("aasho.culvert", "I", 4.0 * ft), 0.0, 1e-12, "aasho.culvert 4 ft");
+  bd_test_abs(param("aasho.loaded-length", "cantilever_impact"), 0.30, 0, "aasho.loaded-length cantilever 30%%");
+  bd_test_abs(param("aasho.vehicles", "h20_rear_kip"), 32, 0, "aasho.vehicles H20 rear axle 32 kip");
+  bd_test_abs(param("aasho.vehicles", "lane_kip_per_ft"), 0.64, 0, "aasho.vehicles lane 0.64 kip/ft");
+}
+
+static void test_lrfd(void) {
+  bd_test_abs(param("aashto-lrfd.im", "other_percent"), 33, 0, "aashto-lrfd.im 33%% other limit states");
+  bd_test_abs(param("aashto-lrfd.im", "deck_joints_percent"), 75, 0, "aashto-lrfd.im 75%% deck joints");
+  bd_test_abs(param("aashto-lrfd.im", "fatigue_percent"), 15, 0, "aashto-lrfd.im 15%% fatigue");
+  /* aashto-lrfd.im-buried: 33 (1 - 0.125 D_E) %: D_E = 2 ft -> 24.75%, 10 ft -> 0 (floor) */
+  bd_test_abs(eval("aashto-lrfd.im-buried", "IM", 2 * 0.3048), 0.2475, 1e-12, "aashto-lrfd.im-buried 2 ft");
+  bd_test_abs(eval("aashto-lrfd.im-buried", "IM", 10 * 0.3048), 0.0, 1e-12, "aashto-lrfd.im-buried 10 ft");
+  bd_test_abs(param("aashto-lrfd.hl93", "tandem_axle_kip"), 25, 0, "aashto-lrfd.hl93 tandem 25 kip");
+}
+
+static void test_eurocode(void) {
+  /* en1991-2.freq-limits: CODES.md test vectors (printed to 2-3 decimals) */
+  bd_test_abs(eval("en1991-2.freq-limits", "upper", 10), 16.93, 0.005, "en1991-2.freq-limits upper 10 m");
+  bd_test_abs(eval("en1991-2.freq-limits", "lower", 10), 8.00, 0.005, "en1991-2.freq-limits lower 10 m");
+  bd_test_abs(eval("en1991-2.freq-limits", "upper", 25), 8.530, 0.0005, "en1991-2.freq-limits upper 25 m");
+  bd_test_abs(eval("en1991-2.freq-limits", "lower", 25), 3.507, 0.0005, "en1991-2.freq-limits lower 25 m");
+  bd_test_abs(eval("en1991-2.freq-limits", "upper", 50), 5.08, 0.005, "en1991-2.freq-limits upper 50 m");
+  bd_test_abs(eval("en1991-2.freq-limits", "lower", 50), 2.33, 0.005, "en1991-2.freq-limits lower 50 m");
+  bd_test_abs(eval("en1991-2.freq-limits", "upper", 100), 3.02, 0.005, "en1991-2.freq-limits upper 100 m");
+  bd_test_abs(eval("en1991-2.freq-limits", "lower", 100), 1.54, 0.005, "en1991-2.freq-limits lower 100 m");
+  /* continuity of the lower branches at 20 m: 80/20 = 4.00, 23.58 * 20^-0.592 = 4.00 */
+  bd_test_abs(eval("en1991-2.freq-limits", "lower", 20.0001), 4.0, 0.01, "en1991-2.freq-limits lower continuous at 20 m");
+  int in = 1;
+  bd_function_eval_si(bd_provision_function(bd_rules_find(R, "en1991-2.freq-limits"), "upper"), 150, &in);
+  bd_test(!in, "en1991-2.freq-limits: L = 150 m is outside the band (not applicable)");
+  /* en1991-2.n0-deflection: delta0 = 10 mm -> 17.75/sqrt(10) = 5.6131 Hz */
+  bd_test_rel(eval("en1991-2.n0-deflection", "n0", 0.010), 17.75 / sqrt(10.0), 1e-12, "en1991-2.n0-deflection 10 mm");
+  /* en1991-2.dphi-fat: CODES.md vectors */
+  bd_test_abs(eval("en1991-2.dphi-fat", "dphi_fat", 0), 1.30, 1e-12, "en1991-2.dphi-fat D = 0");
+  bd_test_abs(eval("en1991-2.dphi-fat", "dphi_fat", 2), 1.20, 1e-12, "en1991-2.dphi-fat D = 2 m");
+  bd_test_abs(eval("en1991-2.dphi-fat", "dphi_fat", 6), 1.00, 1e-12, "en1991-2.dphi-fat D = 6 m");
+  bd_test_abs(eval("en1991-2.dphi-fat", "dphi_fat", 12), 1.00, 1e-12, "en1991-2.dphi-fat D = 12 m (floor)");
+  /* en1991-2.phi-rail: CODES.md values */
+  bd_test_abs(eval("en1991-2.phi-rail", "Phi2", 20), 1.1571, 5e-5, "en1991-2.phi-rail Phi2 20 m");
+  bd_test_abs(eval("en1991-2.phi-rail", "Phi3", 20), 1.2356, 5e-5, "en1991-2.phi-rail Phi3 20 m");
+  bd_test_abs(eval("en1991-2.phi-rail", "Phi2", 35), 1.0719, 5e-5, "en1991-2.phi-rail Phi2 35 m");
+  bd_test_abs(eval("en1991-2.phi-rail", "Phi3", 35), 1.1079, 5e-5, "en1991-2.phi-rail Phi3 35 m");
+  bd_test_abs(eval("en1991-2.phi-rail", "Phi2", 1), 1.67, 1e-12, "en1991-2.phi-rail Phi2 capped at 1.67");
+  bd_test(bd_rules_find(R, "en1991-2.lm1-builtin") != NULL, "en1991-2.lm1-builtin is present (statement only)");
+  bd_test_rel(param("en1991-1-4.f2", "K_simply_supported"), M_PI, 1e-12, "en1991-1-4.f2 K = pi simply supported");
+  bd_test_abs(param("en1991-1-4.f2", "K_fixed"), 4.7, 0, "en1991-1-4.f2 K = 4.7 fixed");
+  bd_test_abs(param("en1990-a2.footbridge", "a_vertical_m_s2"), 0.7, 0, "en1990-a2.footbridge 0.7 m/s2");
+  bd_test_abs(param("en1990-a2.footbridge", "check_below_hz"), 5.0, 0, "en1990-a2.footbridge below 5 Hz");
+}
+
+static void test_others(void) {
+  /* ohbdc-1983.dla breakpoints */
+  bd_test_abs(eval("ohbdc-1983.dla", "DLA", 0.8), 0.20, 1e-12, "ohbdc-1983.dla f = 0.8 Hz");
+  bd_test_abs(eval("ohbdc-1983.dla", "DLA", 1.75), 0.30, 1e-12, "ohbdc-1983.dla f = 1.75 Hz (midway)");
+  bd_test_abs(eval("ohbdc-1983.dla", "DLA", 3.5), 0.40, 1e-12, "ohbdc-1983.dla f = 3.5 Hz");
+  bd_test_abs(eval("ohbdc-1983.dla", "DLA", 5.25), 0.325, 1e-12, "ohbdc-1983.dla f = 5.25 Hz");
+  bd_test_abs(eval("ohbdc-1983.dla", "DLA", 10), 0.25, 1e-12, "ohbdc-1983.dla f = 10 Hz");
+  bd_test_abs(param("chbdc.dla", "one_axle"), 0.40, 0, "chbdc.dla one axle 0.40");
+  bd_test_abs(param("chbdc.dla", "three_or_more_axles"), 0.25, 0, "chbdc.dla three axles 0.25");
+  bd_test_abs(eval("chbdc.dla", "buried", 1.0), 0.20, 1e-12, "chbdc.dla buried 1 m: 0.40 (1 - 0.5)");
+  bd_test_abs(eval("chbdc.dla", "buried", 3.0), 0.10, 1e-12, "chbdc.dla buried 3 m: floor 0.10");
+  /* jtg-d60-2015.mu: CODES.md vectors */
+  bd_test_abs(eval("jtg-d60-2015.mu", "mu", 4.5), 0.2501, 5e-5, "jtg-d60-2015.mu f = 4.5 Hz");
+  bd_test_abs(eval("jtg-d60-2015.mu", "mu", 10), 0.3912, 5e-5, "jtg-d60-2015.mu f = 10 Hz");
+  bd_test_abs(eval("jtg-d60-2015.mu", "mu", 1.0), 0.05, 1e-12, "jtg-d60-2015.mu f < 1.5 Hz");
+  bd_test_abs(eval("jtg-d60-2015.mu", "mu", 20), 0.45, 1e-12, "jtg-d60-2015.mu f > 14 Hz");
+  /* jra.i-steel: L = 30 m -> 20/80 = 0.25 */
+  bd_test_abs(eval("jra.i-steel", "steel", 30), 0.25, 1e-12, "jra.i-steel L = 30 m");
+  bd_test_abs(eval("jra.i-steel", "rc", 30), 0.14, 1e-12, "jra.i-steel RC 7/(20+30)");
+  bd_test_abs(eval("jra.i-steel", "pc", 15), 0.25, 1e-12, "jra.i-steel PC 10/(25+15)");
+  /* sia-160.phi */
+  bd_test_abs(eval("sia-160.phi", "phi", 3.0), 1.8, 1e-12, "sia-160.phi 3 Hz");
+  bd_test_abs(eval("sia-160.phi", "phi", 4.5), 1.6, 1e-12, "sia-160.phi 4.5 Hz (linear)");
+  bd_test_abs(eval("sia-160.phi", "phi", 8.0), 1.4, 1e-12, "sia-160.phi 8 Hz");
+  bd_test_abs(param("as5100.dla", "m1600_moving"), 0.30, 0, "as5100.dla M1600 moving 0.30");
+  bd_test_abs(param("bs5400.builtin", "ha_heaviest_axle_impact"), 0.25, 0, "bs5400.builtin HA 25%%");
+}
+
+static void expect_rules_error(const char *text, const char *path_part, const char *what) {
+  bd_rules *r = bd_rules_alloc();
+  bd_error err;
+  bd_error_init(&err);
+  bd_status st = bd_rules_parse(r, text, "bad.json", &err);
+  bd_test_int(st, BD_ERR_RULES, "rules error status: %s", what);
+  bd_test_contains(err.where, path_part, "rules error path: %s", what);
+  bd_test_contains(err.file, "bad.json", "rules error file: %s", what);
+  bd_rules_free(r);
+}
+
+static void test_negative(void) {
+  expect_rules_error("{\"code\":\"X\",\"edition\":\"1\",\"provisions\":[{\"id\":\"x\",\"clause\":\"c\","
+                     "\"status\":\"maybe\",\"quantity\":\"I\",\"applies_to\":\"a\",\"note\":\"n\"}]}",
+                     "$.provisions[0]", "bad status");
+  expect_rules_error("{\"code\":\"X\",\"edition\":\"1\",\"provisions\":[{\"id\":\"x\",\"clause\":\"c\","
+                     "\"status\":\"verified\",\"quantity\":\"I\",\"applies_to\":\"a\",\"note\":\"n\","
+                     "\"functions\":{\"I\":{\"variable\":\"L\",\"unit\":\"ft\",\"result_unit\":\"1\","
+                     "\"pieces\":[{\"form\":\"cubic\",\"range\":[0,1]}]}}}]}",
+                     "$.provisions[0].functions.I.pieces[0]", "unknown form");
+  expect_rules_error("{\"code\":\"X\",\"edition\":\"1\",\"provisions\":[{\"clause\":\"c\"}]}",
+                     "$.provisions[0]", "missing id");
+  expect_rules_error("{\"code\":\"X\",\"edition\":\"1\",\"provisions\":[{\"id\":\"x\",\"clause\":\"c\","
+                     "\"status\":\"verified\",\"quantity\":\"I\",\"applies_to\":\"a\",\"note\":\"n\","
+                     "\"functions\":{\"I\":{\"variable\":\"L\",\"unit\":\"furlongs per fortnight x\","
+                     "\"result_unit\":\"1\",\"pieces\":[{\"form\":\"constant\",\"range\":[0,1]}]}}}]}",
+                     "$.provisions[0].functions.I", "unknown unit");
+  expect_rules_error("{\"code\":\"X\",\"edition\":\"1\",\"provisions\":[{\"id\":\"x\",\"clause\":\"c\","
+                     "\"status\":\"verified\",\"quantity\":\"I\",\"applies_to\":\"a\",\"note\":\"n\","
+                     "\"parameters\":{\"k\":\"three\"}}]}",
+                     "$.provisions[0].parameters.k", "non-numeric parameter");
+  expect_rules_error("{\"code\":\"X\"", "$", "JSON syntax");
+}
+
+/* Every provision id in rules/ must be named somewhere in this file. */
+static void test_ids_covered(void) {
+  FILE *f = fopen("tests/test_rules.c", "rb");
+  bd_test(f != NULL, "open tests/test_rules.c (tests run from the source tree)");
+  if (!f) return;
+  static char src[1 << 17];
+  size_t n = fread(src, 1, sizeof src - 1, f);
+  src[n] = '\0';
+  fclose(f);
+  for (size_t i = 0; i < bd_rules_count(R); i++) {
+    char quoted[80];
+    snprintf(quoted, sizeof quoted, "\"%s\"", bd_rules_get(R, i)->id);
+    bd_test(strstr(src, quoted) != NULL, "rule %s is checked by a test", bd_rules_get(R, i)->id);
+  }
+  for (size_t i = 0; i < bd_rules_file_count(R); i++)
+    bd_test(strlen(bd_rules_file_sha256(R, i)) == 64, "sha256 of %s", bd_rules_file_name(R, i));
+}
+
+int main(void) {
+  gsl_set_error_handler_off();
+  bd_rules *r = NULL;
+  bd_error err;
+  bd_error_init(&err);
+  bd_status st = bd_rules_load(BD_SOURCE_DIR "/rules", &r, &err);
+  bd_test_int(st, BD_OK, "load rules/ (%s %s)", err.where, err.message);
+  if (!r) return bd_test_summary();
+  R = r;
+  test_aasho();
+  test_lrfd();
+  test_eurocode();
+  test_others();
+  test_negative();
+  test_ids_covered();
+  bd_rules_free(r);
+  return bd_test_summary();
+}

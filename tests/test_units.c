@@ -1,0 +1,132 @@
+/* test_units.c - "value unit" text to SI (src/io/units.c).
+ *
+ * Reference values are exact definitions, so tolerances are 1e-12 relative
+ * (a few ulps of decimal-to-binary rounding through UDUNITS-2's scale chain):
+ *  - 1 ft = 0.3048 m exactly (International Yard and Pound Agreement, 1959);
+ *  - 1 lb = 0.45359237 kg exactly (same agreement);
+ *  - 1 lbf = 0.45359237 kg * 9.80665 m/s^2 = 4.4482216152605 N exactly;
+ *  - 1 kip = 1000 lbf = 4448.2216152605 N;
+ *  - 1 mph = 1609.344 m / 3600 s = 0.44704 m/s exactly;
+ *  - 1 km/h = 1/3.6 m/s;
+ *  - 1 slug = 1 lbf s^2 / ft = 4.4482216152605 / 0.3048 kg.
+ */
+#include <math.h>
+#include <string.h>
+
+#include "bridgedyn/units.h"
+#include "harness.h"
+
+static const double tol = 1e-12;
+
+static double conv(const bd_units *u, const char *text, const char *si) {
+  bd_error err;
+  bd_error_init(&err);
+  double v = NAN;
+  bd_status st = bd_units_to_si(u, text, si, &v, "$.x", &err);
+  bd_test_int(st, BD_OK, "\"%s\" -> %s status (%s)", text, si, err.message);
+  return v;
+}
+
+static void check_error(const bd_units *u, const char *text, const char *si,
+                        const char *fragment) {
+  bd_error err;
+  bd_error_init(&err);
+  double v = 123.0;
+  bd_status st = bd_units_to_si(u, text, si, &v, "$.bridge.spans[0]", &err);
+  bd_test_int(st, BD_ERR_INPUT, "\"%s\" as %s is refused", text, si);
+  bd_test_contains(err.where, "$.bridge.spans[0]", "\"%s\": where", text);
+  bd_test_contains(err.message, fragment, "\"%s\": message has '%s'", text, fragment);
+  bd_test(v == 123.0, "\"%s\": output untouched on error", text);
+}
+
+static void test_conversions(const bd_units *u) {
+  const double ft = 0.3048, lbf = 4.4482216152605, lb = 0.45359237;
+  bd_test_rel(conv(u, "96 ft", "m"), 96 * ft, tol, "96 ft");
+  bd_test_rel(conv(u, "1 ft", "m"), ft, tol, "1 ft");
+  bd_test_rel(conv(u, "20 m", "m"), 20.0, tol, "20 m");
+  bd_test_rel(conv(u, "20m", "m"), 20.0, tol, "20m (no space)");
+  bd_test_rel(conv(u, "  2500 mm ", "m"), 2.5, tol, "2500 mm, padded");
+  bd_test_rel(conv(u, "12 in", "m"), ft, tol, "12 in = 1 ft");
+  bd_test_rel(conv(u, "120 kip", "N"), 120 * 1000 * lbf, tol, "120 kip");
+  bd_test_rel(conv(u, "1 kip", "N"), 4448.2216152605, tol, "1 kip");
+  bd_test_rel(conv(u, "1 lbf", "N"), lbf, tol, "1 lbf");
+  bd_test_rel(conv(u, "24000 lb", "N"), 24000 * lbf, tol, "24000 lb as a force is lbf");
+  bd_test_rel(conv(u, "24000 lb", "kg"), 24000 * lb, tol, "24000 lb as a mass is lbm");
+  bd_test_rel(conv(u, "1 lbm", "kg"), lb, tol, "1 lbm");
+  bd_test_rel(conv(u, "1 slug", "kg"), lbf / ft, tol, "1 slug = 1 lbf s^2/ft (exact)");
+  bd_test_rel(conv(u, "5430 slug", "kg"), 5430 * lbf / ft, tol, "5430 slug (V-F3 girder mass)");
+  bd_test_rel(conv(u, "150 lb/ft^3", "kg/m^3"), 150 * lb / (ft * ft * ft), tol,
+              "150 lb/ft^3 density (pound-mass)");
+  bd_test_rel(conv(u, "640 lb/ft", "N/m"), 640 * lbf / ft, tol, "640 lb/ft as N/m (lbf)");
+  bd_test_rel(conv(u, "100 kN", "N"), 1e5, tol, "100 kN");
+  bd_test_rel(conv(u, "60 mph", "m/s"), 60 * 0.44704, tol, "60 mph");
+  bd_test_rel(conv(u, "1 mph", "m/s"), 0.44704, tol, "1 mph");
+  bd_test_rel(conv(u, "100 km/h", "m/s"), 100 / 3.6, tol, "100 km/h");
+  bd_test_rel(conv(u, "1 km/h", "m/s"), 1 / 3.6, tol, "1 km/h");
+  bd_test_rel(conv(u, "1 kph", "m/s"), 1 / 3.6, tol, "1 kph");
+  bd_test_rel(conv(u, "35 GPa", "Pa"), 35e9, tol, "35 GPa");
+  bd_test_rel(conv(u, "6037 kg/m", "kg/m"), 6037.0, tol, "6037 kg/m");
+  bd_test_rel(conv(u, "7e10 N*m^2", "N.m2"), 7e10, tol, "7e10 N*m^2");
+  bd_test_rel(conv(u, "7e10 N.m2", "N.m2"), 7e10, tol, "7e10 N.m2");
+  bd_test_rel(conv(u, "1 kip*ft^2", "N.m2"), 1000 * lbf * ft * ft, tol, "1 kip*ft^2");
+  bd_test_rel(conv(u, "2 t", "kg"), 2000.0, tol, "2 t (tonne)");
+  bd_test_rel(conv(u, "2 tonne", "kg"), 2000.0, tol, "2 tonne");
+  bd_test_rel(conv(u, "5 Hz", "Hz"), 5.0, tol, "5 Hz");
+  bd_test_rel(conv(u, "2 kN/m", "N/m"), 2000.0, tol, "2 kN/m");
+  bd_test_rel(conv(u, "3 kN*s/m", "N.s/m"), 3000.0, tol, "3 kN*s/m");
+  bd_test_rel(conv(u, "5 ms", "s"), 0.005, tol, "5 ms");
+  bd_test_rel(conv(u, "10 kg*m^2", "kg.m2"), 10.0, tol, "10 kg*m^2");
+  bd_test_rel(conv(u, "0.5", "1"), 0.5, tol, "bare number, dimensionless");
+  bd_test_rel(conv(u, "2 %", "1"), 0.02, tol, "2 %% dimensionless");
+  bd_test_rel(conv(u, "5 1/s", "Hz"), 5.0, tol, "5 1/s (leading 1/ is not a factor)");
+  bd_test_rel(conv(u, "3 m**2", "m^2"), 3.0, tol, "m**2 exponent");
+  bd_test_rel(conv(u, "3 m2", "m^2"), 3.0, tol, "m2 exponent");
+  bd_test_rel(conv(u, "2 kg.m-3", "kg/m^3"), 2.0, tol, "m-3 exponent");
+  bd_test_rel(conv(u, "-12.5 m", "m"), -12.5, tol, "negative values convert (range is the caller's)");
+}
+
+static void test_errors(const bd_units *u) {
+  check_error(u, "20 kg", "m", "unit 'kg' is not a length");
+  check_error(u, "20 kg", "m", "\"20 kg\"");
+  check_error(u, "20", "m", "missing unit");
+  check_error(u, "20 furlongz", "m", "unknown unit 'furlongz'");
+  check_error(u, "twenty m", "m", "expected a number followed by a unit");
+  check_error(u, "", "m", "expected a number");
+  check_error(u, "inf m", "m", "not a finite number");
+  check_error(u, "nan m/s", "m/s", "not a finite number");
+  check_error(u, "0x10 m", "m", "expected a number");
+  check_error(u, "1e999 m", "m", "not a finite number");
+  check_error(u, "10 t", "N", "is not a force");
+  check_error(u, "20 m 30", "m", "unit 'm 30' contains a number");
+  check_error(u, "20 1000 kg", "kg", "contains a number");
+  check_error(u, "2 N * 1000", "N", "contains a number");
+  check_error(u, "60 mph", "Pa", "is not a stress");
+  bd_test(bd_units_is(u, "2 kN/m", "N/m") == 1, "bd_units_is: kN/m is N/m");
+  bd_test(bd_units_is(u, "2 kN/m", "kg/m") == 0, "bd_units_is: kN/m is not kg/m");
+  bd_test(bd_units_is(u, "2", "kg/m") == 0, "bd_units_is: no unit");
+}
+
+static void test_convert(const bd_units *u) {
+  bd_error err;
+  bd_error_init(&err);
+  double v = 0;
+  bd_test_int(bd_units_convert(u, 0.3048, "m", "ft", &v, "x", &err), BD_OK, "m -> ft");
+  bd_test_rel(v, 1.0, tol, "0.3048 m = 1 ft");
+  bd_test_int(bd_units_convert(u, 1.0, "m", "kg", &v, "x", &err), BD_ERR_INPUT,
+              "m -> kg refused");
+}
+
+int main(void) {
+  bd_error err;
+  bd_error_init(&err);
+  bd_units *u = bd_units_alloc(&err);
+  bd_test(u != NULL, "bd_units_alloc (%s)", err.message);
+  if (u) {
+    test_conversions(u);
+    test_errors(u);
+    test_convert(u);
+  }
+  bd_units_free(u);
+  bd_units_free(NULL);
+  return bd_test_summary();
+}
