@@ -14,8 +14,9 @@
  * 1.22 m apart, i.e. 35.6, 71.2, 71.2, 71.2, 71.2 kN at 0, 4.27, 5.49, 8.53,
  * 9.75 m.
  * Prints the time per crossing [ms] and crossings per second
- * (clock_gettime CLOCK_MONOTONIC), and separately the part spent in
- * bd_response_daf (exact static extremes), timed by calling it again.
+ * (clock_gettime CLOCK_MONOTONIC) over the whole sweep, and the time of the
+ * first crossing, which alone pays for the exact static extremes
+ * (bd_response_daf caches them for the vehicle).
  */
 #define _POSIX_C_SOURCE 199309L /* clock_gettime under -std=c11 */
 #include <stdio.h>
@@ -53,7 +54,7 @@ static int bench(const char *name, const bd_bridge *b, bd_modes_method meth, int
   bd_mf_params p = bd_mf_params_default();
   p.force_recursion = recursion;
   size_t n = 0, steps = 0;
-  double best = 0.0, v_best = 0.0, t_daf = 0.0;
+  double best = 0.0, v_best = 0.0, t_first = 0.0;
   double t0 = now_s();
   for (int kmh = 10; kmh <= 130; kmh++) {
     bd_mf_result res;
@@ -61,21 +62,17 @@ static int bench(const char *name, const bd_bridge *b, bd_modes_method meth, int
       fprintf(stderr, "%s: %s: %s\n", name, err.where, err.message);
       break;
     }
+    if (n == 0) t_first = now_s() - t0; /* includes the static extremes (cached after) */
     n++;
     steps += res.steps;
     if (res.daf.daf_moment > best) best = res.daf.daf_moment, v_best = kmh;
   }
   double t_total = now_s() - t0;
-  for (int rep = 0; rep < 5; rep++) { /* the DAF part alone, on the last crossing */
-    bd_daf d;
-    double t1 = now_s();
-    bd_response_daf(r, F, a, 5, &d, &err);
-    t_daf += (now_s() - t1) / 5.0;
-  }
-  printf("%-34s %4zu crossings  %8.3f ms/crossing  %8.1f crossings/s  "
-         "(%6.0f steps/crossing, DAF part %.3f ms; max DAmF %.3f at %.0f km/h)\n",
+  printf("%-34s %4zu crossings  %8.3f ms/crossing  %7.1f crossings/s  "
+         "(%5.0f steps/crossing; first crossing %.1f ms incl. static extremes; "
+         "max DAmF %.3f at %.0f km/h)\n",
          name, n, 1e3 * t_total / (double)n, (double)n / t_total,
-         (double)steps / (double)n, 1e3 * t_daf, best, v_best);
+         (double)steps / (double)n, 1e3 * t_first, best, v_best);
   bd_response_free(r);
   bd_modes_free(m);
   return n == 121 ? 0 : 1;

@@ -283,36 +283,35 @@ static void store_q(void *ctx, double t, const double *q, size_t nf, const doubl
   h->n++;
 }
 
-static void test_rk8pd_two_span(void) {
-  /* 5 forces (a 40 t 2+3 articulated truck: 64, 100, 79 x 3 kN at 0, 3.6,
-   * 9.6, 10.91, 12.22 m) at 25 m/s over two 20 m spans, 10 FE modes, 2 %
-   * damping.  Reference: gsl_odeiv2 rk8pd on the same modal equations, abs/rel
-   * tolerance 1e-13/1e-12, each output step split at the instants where an
-   * axle enters or leaves (the forcing has a kink there). */
-  const double spans[] = {20.0, 20.0};
-  bd_bridge b = bd_bridge_continuous(2, spans, SLAB_EI, SLAB_M, 0.02);
+/* Recursion or closed form (as the modes select) against rk8pd on the same
+ * modal equations, abs/rel tolerance 1e-13/1e-12, each output step split at
+ * the instants where an axle enters or leaves (the forcing has a kink
+ * there).  Returns the largest error relative to each mode's own peak, for
+ * mode 1 in *e1 and for the others in *e_rest. */
+static void compare_rk8pd(const char *name, const bd_bridge *b, bd_modes_method meth,
+                          const double *F, const double *a, size_t nf, double v,
+                          double dt, double t_free, double *e1, double *e_rest) {
   size_t nm = 10;
-  bd_modes *m = make_modes(&b, nm, BD_MODES_FE);
+  bd_modes *m = make_modes(b, nm, meth);
   bd_response *r = make_response(m, 20);
-  const double F[] = {6.4e4, 1.0e5, 7.9e4, 7.9e4, 7.9e4};
-  const double a[] = {0.0, 3.6, 9.6, 10.91, 12.22};
-  double v = 25.0, L = 40.0;
+  double L = bd_bridge_length(b), spread = 0.0;
+  for (size_t j = 0; j < nf; j++) spread = fmax(spread, a[j]);
   bd_mf_params p = bd_mf_params_default();
-  p.dt = 2e-4;
-  size_t cap = (size_t)((L + 12.22) / v / p.dt) + 16;
+  p.dt = dt;
+  p.free_vibration_time = t_free;
+  size_t cap = (size_t)(((L + spread) / v + t_free) / dt) + 16;
   q_hist h = {0, cap, nm, calloc(cap * nm, sizeof(double))};
   bd_mf_result res;
-  bd_test(run(m, r, F, a, 5, v, &p, store_q, &h, &res), "two-span 5 forces run");
-  bd_test_int((long)h.n, (long)res.steps + 1, "one history call per instant (steps + 1)");
+  bd_test(run(m, r, F, a, nf, v, &p, store_q, &h, &res), "%s run", name);
+  bd_test_int((long)h.n, (long)res.steps + 1, "%s: one history call per instant", name);
 
   double phi[10];
-  ode_ctx c = {m, nm, 5, F, a, v, L, phi};
+  ode_ctx c = {m, nm, nf, F, a, v, L, phi};
   gsl_odeiv2_system sys = {ode_rhs, NULL, 2 * nm, &c};
   gsl_odeiv2_driver *d =
       gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-6, 1e-13, 1e-12);
-  double y[20] = {0}, t = 0.0;
-  double kinks[10];
-  for (size_t j = 0; j < 5; j++) {
+  double y[20] = {0}, t = 0.0, kinks[32];
+  for (size_t j = 0; j < nf && j < 16; j++) {
     kinks[2 * j] = a[j] / v;
     kinks[2 * j + 1] = (a[j] + L) / v;
   }
@@ -322,34 +321,57 @@ static void test_rk8pd_two_span(void) {
     double t1 = (double)k * res.dt;
     for (;;) { /* next kink inside (t, t1), else t1 */
       double tn = t1;
-      for (size_t j = 0; j < 10; j++)
+      for (size_t j = 0; j < 2 * nf; j++)
         if (kinks[j] > t + 1e-12 && kinks[j] < tn - 1e-12) tn = kinks[j];
       if (gsl_odeiv2_driver_apply(d, &t, tn, y) != GSL_SUCCESS) gsl_ok = 0;
-      if (!gsl_ok || tn == t1) break;
       gsl_odeiv2_driver_reset(d);
+      if (!gsl_ok || tn == t1) break;
     }
-    gsl_odeiv2_driver_reset(d);
     for (size_t i = 0; i < nm; i++) {
       qmax[i] = fmax(qmax[i], fabs(y[i]));
       emax[i] = fmax(emax[i], fabs(h.q[k * nm + i] - y[i]));
     }
   }
-  bd_test(gsl_ok, "rk8pd reference integrated");
-  /* Tolerance: the recursion's linear-forcing error.  Mode 1 (quasi-static
-   * part dominant): (W_1 dt)^2/8 = 7.7e-8 with W_1 = pi v/20 m; bound 2e-7.
-   * Higher modes add the error of the steps holding an entry/exit kink (not
-   * on the grid here), growing with w_i dt (observed 2e-7 to 1.3e-6 for
-   * modes 2-10); bound 1e-5 of each mode's own peak. */
+  bd_test(gsl_ok, "%s: rk8pd reference integrated", name);
+  *e1 = emax[0] / qmax[0];
+  *e_rest = 0.0;
   for (size_t i = 0; i < nm; i++) {
-    double rel = emax[i] / qmax[i];
-    printf("  mode %zu (%.2f Hz): max |q| %.3e, recursion - rk8pd %.3e (rel %.2e)\n", i + 1,
-           bd_modes_frequency(m, i), qmax[i], emax[i], rel);
-    bd_test(rel < (i == 0 ? 2e-7 : 1e-5), "two-span mode %zu: recursion = rk8pd", i + 1);
+    printf("  %s mode %zu (%.2f Hz): max |q| %.3e, solver - rk8pd %.3e (rel %.2e)\n", name,
+           i + 1, bd_modes_frequency(m, i), qmax[i], emax[i], emax[i] / qmax[i]);
+    if (i > 0) *e_rest = fmax(*e_rest, emax[i] / qmax[i]);
   }
   gsl_odeiv2_driver_free(d);
   free(h.q);
   bd_response_free(r);
   bd_modes_free(m);
+}
+
+static void test_rk8pd(void) {
+  /* 5 forces (a 40 t 2+3 articulated truck: 64, 100, 79 x 3 kN at 0, 3.6,
+   * 9.6, 10.91, 12.22 m) at 25 m/s, 10 modes, 2 % damping, 0.3 s of free
+   * vibration after the last axle leaves. */
+  const double F[] = {6.4e4, 1.0e5, 7.9e4, 7.9e4, 7.9e4};
+  const double a[] = {0.0, 3.6, 9.6, 10.91, 12.22};
+  const double spans[] = {20.0, 20.0};
+  double e1, er;
+  /* Two spans, FE modes, recursion.  Tolerance: the recursion's
+   * linear-forcing error.  Mode 1: (W_1 dt)^2/8 = 7.7e-8 with W_1 = pi v/20 m;
+   * bound 2e-7.  Higher modes add the error of the steps holding an
+   * entry/exit kink (not on the grid here), growing with w_i dt (observed
+   * 2e-7 to 1.3e-6 for modes 2-10); bound 1e-5 of each mode's own peak. */
+  bd_bridge b2 = bd_bridge_continuous(2, spans, SLAB_EI, SLAB_M, 0.02);
+  compare_rk8pd("two-span FE", &b2, BD_MODES_FE, F, a, 5, 25.0, 2e-4, 0.3, &e1, &er);
+  bd_test(e1 < 2e-7, "two-span FE mode 1: recursion = rk8pd (rel %.2e < 2e-7)", e1);
+  bd_test(er < 1e-5, "two-span FE modes 2-10: recursion = rk8pd (rel %.2e < 1e-5)", er);
+  /* Simple span, sine modes, closed form with the event propagation: exact
+   * up to rounding at any dt, entries/exits off the grid (dt = 7e-4 s does
+   * not divide a_j/v): observed <= 6e-12; bound 1e-10 of each mode's peak
+   * (the rk8pd tolerance 1e-12 accumulated over ~3000 output steps). */
+  bd_bridge b1 = bd_bridge_simple(SLAB_L, SLAB_EI, SLAB_M, 0.02);
+  compare_rk8pd("simple closed form", &b1, BD_MODES_CLOSED_FORM, F, a, 5, 25.0, 7e-4, 0.3,
+                &e1, &er);
+  bd_test(e1 < 1e-10 && er < 1e-10,
+          "simple span closed form = rk8pd (rel %.2e, %.2e < 1e-10), exits off grid", e1, er);
 }
 
 /* ---- static limit -------------------------------------------------------- */
@@ -543,7 +565,7 @@ int main(void) {
   test_dmax_formula();
   test_vm1_simulation();
   test_closed_vs_recursion();
-  test_rk8pd_two_span();
+  test_rk8pd();
   test_crawl();
   test_fields_and_errors();
   test_sweep();

@@ -11,11 +11,16 @@
 #include <stddef.h>
 
 #include "bridgedyn/bridge.h"
+#include "bridgedyn/road.h"
+#include "bridgedyn/vehicle.h"
 
 #define BD_MAX_AXLES 32
 #define BD_MAX_SPEEDS 4096
 #define BD_MAX_OUTPUT_SECTIONS 32
 #define BD_TEXT_MAX 128
+#define BD_MAX_VEHICLES 4      /* = BD_VBI_MAX_VEHICLES */
+#define BD_MAX_FEATURES 16
+#define BD_MAX_MEASURED 20000  /* points of a measured road profile */
 
 typedef struct {
   char name[BD_TEXT_MAX];
@@ -81,7 +86,59 @@ typedef struct {
   size_t sections_per_span;
   size_t n_output_sections;
   double output_section[BD_MAX_OUTPUT_SECTIONS]; /* [m] */
+  /* vehicle-bridge interaction (bd_vbi_params) */
+  double vehicle_mode_fraction; /* dt <= this x period of the highest vehicle mode (0.05) */
+  int convergence_check;        /* 1: rerun one speed with dt/2 and report (default 1) */
+  /* statistics over road profiles */
+  double characteristic_k;      /* characteristic DAF = mean + k sigma (default 2.0) */
+  double confidence;            /* of the CI of the mean (default 0.95) */
 } bd_analysis;
+
+/* The vehicle model named in the input ("model" key). */
+typedef enum {
+  BD_VMODEL_FORCES = 0,      /* constant axle forces: no interaction */
+  BD_VMODEL_SPRUNG_MASS = 1, /* seed 001: mass, frequency, damping_ratio */
+  BD_VMODEL_QUARTER_CAR = 2, /* sprung + unsprung mass, suspension, tyre */
+  BD_VMODEL_TWO_AXLE = 3,    /* seed 001 section 5.3 */
+  BD_VMODEL_LIBRARY = 4,     /* rules/vehicles/<id>.json */
+  BD_VMODEL_GENERAL = 5      /* bodies/axles/joints given inline */
+} bd_vehicle_model;
+
+/* One vehicle of the traffic on the bridge. */
+typedef struct {
+  bd_vehicle_model model;
+  char library_id[64];     /* BD_VMODEL_LIBRARY: file rules/vehicles/<id>.json */
+  char name[BD_TEXT_MAX];
+  bd_vehicle vehicle;      /* the planar model (forces: n_bodies = 0) */
+  size_t lane;             /* lane index, 0-based (default 0) */
+  int has_start;           /* start_x given */
+  double start_x;          /* front-axle position at t = 0 [m] (x = 0: bridge entry) */
+  double headway;          /* >0: start this far behind the previous vehicle's
+                              front axle [m] (convoy; used when has_start = 0) */
+  int has_speed;           /* 1: own constant speed, not the sweep speed */
+  double speed;            /* [m/s] */
+  int direction;           /* +1 left to right (default), -1 right to left */
+  double initial_bounce;   /* A_v of seed 001 [-] (default 0) */
+  int braking;             /* 1: braking as below */
+  double brake_x;          /* front-axle position where braking starts [m] */
+  double brake_ratio;      /* final braking force / weight [-] (default 0.6) */
+  double brake_rise_time;  /* [s] (default 0.5) */
+} bd_vehicle_entry;
+
+/* The road surface and the Monte Carlo over it. */
+typedef struct {
+  int given;               /* a "road" object was present */
+  bd_road_params params;   /* features/measured pointers NOT set here: call
+                              bd_model_road_params() to get a usable copy */
+  size_t n_profiles;       /* random profiles per speed (default 1; with a
+                              random class default 10) */
+  size_t n_features;
+  bd_road_feature feature[BD_MAX_FEATURES];
+  char measured_file[1024];/* CSV it came from ("" = none) */
+  size_t n_measured;
+  double measured_x[BD_MAX_MEASURED]; /* [m] */
+  double measured_r[BD_MAX_MEASURED]; /* [m] positive up */
+} bd_road_spec;
 
 typedef struct {
   size_t n_lanes;
@@ -94,7 +151,10 @@ typedef struct {
   size_t n_sections;                 /* one per span, or one for all */
   bd_section section[BD_MAX_SPANS];  /* as given, with derived EI and mass */
   bd_lanes lanes;
-  bd_force_vehicle vehicle;          /* the vehicle as static axle forces */
+  bd_force_vehicle vehicle;          /* the first vehicle as static axle forces */
+  size_t n_vehicles;                 /* >= 1 ("vehicle" = a one-element list) */
+  bd_vehicle_entry vehicles[BD_MAX_VEHICLES];
+  bd_road_spec road;
   bd_speeds speeds;
   bd_analysis analysis;
   char source_file[1024];
@@ -103,5 +163,14 @@ typedef struct {
 
 /* Defaults of every optional field (documented in README). */
 void bd_model_default(bd_model *m);
+
+/* 1 when the analysis is the moving-force solution of the foundation issue:
+ * one vehicle of model "forces", no road (smooth), no braking. */
+int bd_model_is_moving_force(const bd_model *m);
+
+/* A copy of m->road.params with the features and measured-profile pointers
+ * set to m's arrays and bridge_length set to the bridge's length; valid
+ * while m lives. */
+bd_road_params bd_model_road_params(const bd_model *m);
 
 #endif

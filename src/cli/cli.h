@@ -46,6 +46,26 @@ void cli_add_program(bd_jdoc *d, const char *command, const bd_model *m);
 /* Write d to path (atomically) or report; returns an exit code. */
 int cli_write_json(bd_jdoc *d, const char *path);
 
+/* The bd_modes_params of the model's analysis options. */
+#include "bridgedyn/modes.h"
+#include "bridgedyn/response.h"
+bd_modes_params cli_modes_params(const bd_model *md);
+bd_response_params cli_response_params(const bd_model *md);
+
+/* Shared output pieces (cmd_simulate.c). */
+extern const char *const cli_daf_definition;
+void cli_json_daf(bd_jdoc *d, bd_jnode *o, const bd_daf *x);
+
+/* simulate with vehicle-bridge interaction (cmd_simulate_vbi.c); md owned
+ * by the caller. */
+int cli_simulate_vbi(const cli_options *o, const bd_model *md);
+
+/* Atomic text output: open a temporary file next to path; commit renames
+ * it into place (or removes it when ok == 0).  Returns an exit code. */
+#include <stdio.h>
+FILE *cli_tmp_open(const char *path, char *tmp, size_t tmp_size, bd_error *err);
+int cli_tmp_commit(FILE *f, const char *tmp, const char *path, int ok, bd_error *err);
+
 int cmd_frequency(int argc, char **argv);
 int cmd_simulate(int argc, char **argv);
 

@@ -1,11 +1,13 @@
 /* cli_common.c - option parsing, error printing and output helpers shared by
  * the commands. */
+#define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "bridgedyn/input.h"
 #include "cli.h"
@@ -129,5 +131,43 @@ int cli_write_json(bd_jdoc *d, const char *path) {
   bd_error err;
   bd_error_init(&err);
   if (bd_jdoc_write_file(d, path, &err) != BD_OK) return cli_fail(&err);
+  return 0;
+}
+
+bd_modes_params cli_modes_params(const bd_model *md) {
+  bd_modes_params p = bd_modes_params_default();
+  if (md->analysis.n_modes) p.n_modes = md->analysis.n_modes;
+  if (md->analysis.elements_per_span) p.elements_per_span = md->analysis.elements_per_span;
+  p.method = (bd_modes_method)md->analysis.modes_method;
+  return p;
+}
+
+bd_response_params cli_response_params(const bd_model *md) {
+  bd_response_params p = bd_response_params_default();
+  if (md->analysis.sections_per_span) p.sections_per_span = md->analysis.sections_per_span;
+  if (md->analysis.elements_per_span) p.elements_per_span = md->analysis.elements_per_span;
+  return p;
+}
+
+FILE *cli_tmp_open(const char *path, char *tmp, size_t tmp_size, bd_error *err) {
+  snprintf(tmp, tmp_size, "%s.tmp.%ld", path, (long)getpid());
+  FILE *f = fopen(tmp, "w");
+  if (!f) bd_error_set(err, BD_ERR_IO, path, "cannot write the file (%s)", strerror(errno));
+  return f;
+}
+
+int cli_tmp_commit(FILE *f, const char *tmp, const char *path, int ok, bd_error *err) {
+  if (fclose(f) != 0 && ok) {
+    bd_error_set(err, BD_ERR_IO, path, "write failed (%s)", strerror(errno));
+    ok = 0;
+  }
+  if (ok && rename(tmp, path) != 0) {
+    bd_error_set(err, BD_ERR_IO, path, "cannot rename the file into place (%s)", strerror(errno));
+    ok = 0;
+  }
+  if (!ok) {
+    remove(tmp);
+    return cli_fail(err);
+  }
   return 0;
 }

@@ -122,19 +122,22 @@ static void json_checks(bd_jdoc *d, const bd_freqcheck *c) {
   bd_jdoc_add_number(d, o, "f1", c->f1);
   bd_jdoc_add_number(d, o, "span_used", c->L);
   if (c->has_band && c->band_in_range) {
-    bd_jnode *b = bd_jdoc_add_object(d, o, "en1991-2.freq-limits");
+    bd_jnode *b = bd_jdoc_add_object(d, o, "band");
+    bd_jdoc_add_string(d, b, "rule", "en1991-2.freq-limits");
     bd_jdoc_add_number(d, b, "lower", c->band_lower);
     bd_jdoc_add_number(d, b, "upper", c->band_upper);
     bd_jdoc_add_bool(d, b, "within_band", c->within_band);
   }
   if (c->has_deflection) {
-    bd_jnode *b = bd_jdoc_add_object(d, o, "en1991-2.n0-deflection");
+    bd_jnode *b = bd_jdoc_add_object(d, o, "deflection");
+    bd_jdoc_add_string(d, b, "rule", "en1991-2.n0-deflection");
     bd_jdoc_add_number(d, b, "delta0", c->delta0);
     bd_jdoc_add_number(d, b, "x", c->x_delta0);
     bd_jdoc_add_number(d, b, "n0", c->n0_deflection);
   }
   if (c->has_f2) {
-    bd_jnode *b = bd_jdoc_add_object(d, o, "en1991-1-4.f2");
+    bd_jnode *b = bd_jdoc_add_object(d, o, "f2");
+    bd_jdoc_add_string(d, b, "rule", "en1991-1-4.f2");
     bd_jdoc_add_number(d, b, "K", c->K);
     bd_jdoc_add_string(d, b, "support", c->f2_support);
     bd_jdoc_add_number(d, b, "n1", c->n1_f2);
@@ -143,10 +146,7 @@ static void json_checks(bd_jdoc *d, const bd_freqcheck *c) {
 
 static bd_status solve(const bd_model *md, const cli_options *o, bd_modes **m,
                        bd_freqcheck *chk, bd_error *err) {
-  bd_modes_params p = bd_modes_params_default();
-  p.n_modes = md->analysis.n_modes;
-  p.elements_per_span = md->analysis.elements_per_span;
-  p.method = (bd_modes_method)md->analysis.modes_method;
+  bd_modes_params p = cli_modes_params(md);
   bd_status st = bd_modes_solve(&md->bridge, &p, m, err);
   if (st != BD_OK) return st;
   bd_rules *rules = NULL;

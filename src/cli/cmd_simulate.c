@@ -11,14 +11,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "bridgedyn/modes.h"
 #include "bridgedyn/moving_force.h"
 #include "bridgedyn/response.h"
 #include "cli.h"
 
-static const char *const daf_definition =
+const char *const cli_daf_definition =
     "daf_* = max over time of the total response at the section of the largest static "
     "response / that static maximum (DAmF); fdaf_* = max over time and sections of the total "
     "response / max static response anywhere (FDAmF). Static maxima are exact (influence lines, "
@@ -131,7 +130,7 @@ static void print_table(const bd_model *md, const bd_mf_result *res, sweep_max m
          res[mx.i_moment].daf.daf_moment, res[mx.i_moment].speed, 3.6 * res[mx.i_moment].speed);
 }
 
-static void json_daf(bd_jdoc *d, bd_jnode *o, const bd_daf *x) {
+void cli_json_daf(bd_jdoc *d, bd_jnode *o, const bd_daf *x) {
   bd_jdoc_add_number(d, o, "static_max_deflection", x->static_max_deflection);
   bd_jdoc_add_number(d, o, "x_static_deflection", x->x_static_deflection);
   bd_jdoc_add_number(d, o, "dynamic_max_deflection", x->dynamic_max_deflection);
@@ -168,7 +167,7 @@ static void json_result(bd_jdoc *d, const bd_model *md, const bd_modes *m,
   bd_jdoc_add_number(d, a, "f1", bd_modes_frequency(m, 0));
   bd_jdoc_add_number(d, a, "damping_ratio", md->bridge.damping_ratio);
   bd_jdoc_add_number(d, a, "free_vibration_time", md->analysis.free_vibration_time);
-  bd_jdoc_add_string(d, a, "daf_definition", daf_definition);
+  bd_jdoc_add_string(d, a, "daf_definition", cli_daf_definition);
   bd_jnode *arr = bd_jdoc_add_array(d, NULL, "results");
   for (size_t k = 0; k < md->speeds.n; k++) {
     bd_jnode *o = bd_jdoc_add_object(d, arr, NULL);
@@ -177,7 +176,7 @@ static void json_result(bd_jdoc *d, const bd_model *md, const bd_modes *m,
                        res[k].speed / (2.0 * md->bridge.span[0] * bd_modes_frequency(m, 0)));
     bd_jdoc_add_number(d, o, "dt", res[k].dt);
     bd_jdoc_add_int(d, o, "steps", (long)res[k].steps);
-    json_daf(d, o, &res[k].daf);
+    cli_json_daf(d, o, &res[k].daf);
   }
   bd_jnode *x = bd_jdoc_add_object(d, NULL, "max");
   bd_jdoc_add_number(d, x, "daf_deflection", res[mx.i_defl].daf.daf_deflection);
@@ -237,12 +236,8 @@ static int write_history(const sim_setup *s, double v, const char *path) {
   bd_error err;
   bd_error_init(&err);
   char tmp[4200];
-  snprintf(tmp, sizeof tmp, "%s.tmp.%ld", path, (long)getpid());
-  csv_ctx c = {fopen(tmp, "w"), s->md, 0, {0}};
-  if (!c.f) {
-    bd_error_set(&err, BD_ERR_IO, path, "cannot write the history file");
-    return cli_fail(&err);
-  }
+  csv_ctx c = {cli_tmp_open(path, tmp, sizeof tmp, &err), s->md, 0, {0}};
+  if (!c.f) return cli_fail(&err);
   bd_response *r = NULL;
   bd_mf_result res;
   bd_status st = alloc_response(s, &r, &err);
@@ -252,14 +247,7 @@ static int write_history(const sim_setup *s, double v, const char *path) {
     st = run_one(s, r, v, csv_row, &c, &res, &err);
   }
   bd_response_free(r);
-  if (fclose(c.f) != 0 && st == BD_OK) st = bd_error_set(&err, BD_ERR_IO, path, "write failed");
-  if (st == BD_OK && rename(tmp, path) != 0)
-    st = bd_error_set(&err, BD_ERR_IO, path, "cannot rename the history file into place");
-  if (st != BD_OK) {
-    remove(tmp);
-    return cli_fail(&err);
-  }
-  return 0;
+  return cli_tmp_commit(c.f, tmp, path, st == BD_OK, &err);
 }
 
 static int finish(const cli_options *o, const sim_setup *s, const bd_mf_result *res) {
@@ -288,13 +276,13 @@ int cmd_simulate(int argc, char **argv) {
   bd_error_init(&err);
   bd_model *md = cli_load_model(o.input, &err);
   if (!md) return cli_fail(&err);
-  sim_setup s = {md, NULL, mf_params(&md->analysis), bd_response_params_default()};
-  if (md->analysis.sections_per_span) s.rp.sections_per_span = md->analysis.sections_per_span;
-  if (md->analysis.elements_per_span) s.rp.elements_per_span = md->analysis.elements_per_span;
-  bd_modes_params mp = bd_modes_params_default();
-  mp.n_modes = md->analysis.n_modes;
-  mp.elements_per_span = md->analysis.elements_per_span;
-  mp.method = (bd_modes_method)md->analysis.modes_method;
+  if (!bd_model_is_moving_force(md)) {
+    rc = cli_simulate_vbi(&o, md);
+    free(md);
+    return rc;
+  }
+  sim_setup s = {md, NULL, mf_params(&md->analysis), cli_response_params(md)};
+  bd_modes_params mp = cli_modes_params(md);
   bd_modes *modes = NULL;
   bd_mf_result *res = calloc(md->speeds.n ? md->speeds.n : 1, sizeof *res);
   bd_status st = res ? bd_modes_solve(&md->bridge, &mp, &modes, &err)

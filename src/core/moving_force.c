@@ -139,9 +139,11 @@ static void sine_forced_state(const bd_sine_mode *s, double tau, double y[4]) {
 }
 
 /* Exact scaled state of one unit force tau after its entry (tau >= 0):
- * forced while on the span, damped free vibration from the exit state after. */
+ * forced while on the span, damped free vibration from the exit state from
+ * tau_exit on (at tau_exit itself the phasor must already be 0: its cosine
+ * part is not, and it would keep forcing the mode). */
 static void sine_state(const bd_sine_mode *s, double tau, double y[4]) {
-  if (tau <= s->tau_exit) {
+  if (tau < s->tau_exit) {
     sine_forced_state(s, tau, y);
     return;
   }

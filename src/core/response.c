@@ -21,7 +21,9 @@
  * limits it to ~1e-8 relative (tests/test_response.c), ample for a response.
  *
  * DAF definitions: see response.h.  The static extremes come from
- * bd_influence_extreme with the static axle loads (exact, not sampled).
+ * bd_influence_extreme with the static axle loads (exact, not sampled); they
+ * do not depend on the speed, so the last vehicle's are cached (a sweep pays
+ * for them once).
  */
 #include "bridgedyn/response.h"
 
@@ -48,6 +50,13 @@ typedef struct {
   double max, t_max, min, t_min;
 } bd_track;
 
+/* The extremes of one response kind over all its sections. */
+typedef struct {
+  double smax; size_t s_max; /* largest static max and where */
+  double smin; size_t s_min; /* most negative static min and where */
+  double dmax; size_t s_dmax;/* largest recorded max anywhere */
+} bd_scan;
+
 struct bd_response {
   const bd_modes *m;
   const bd_bridge *b;
@@ -64,6 +73,11 @@ struct bd_response {
   double *cur_w, *cur_m, *cur_r; /* current values */
   bd_track *tr_w, *tr_m, *tr_r;  /* running extremes */
   size_t n_recorded;
+  /* static extremes of the last vehicle given to bd_response_daf */
+  double *veh;          /* key: force[0..veh_n) then offset[0..veh_n) */
+  size_t veh_n;
+  int veh_valid;
+  bd_scan veh_scan[3];  /* deflection, moment, reaction */
 };
 
 bd_response_params bd_response_params_default(void) {
@@ -116,6 +130,7 @@ void bd_response_free(bd_response *r) {
   free(r->tr_w);
   free(r->tr_m);
   free(r->tr_r);
+  free(r->veh);
   free(r);
 }
 
@@ -390,15 +405,10 @@ static bd_status check_vehicle(const char *fn, const double *force, const double
   return BD_OK;
 }
 
-/* The extremes of one response kind over all its sections. */
-typedef struct {
-  double smax; size_t s_max; /* largest static max and where */
-  double smin; size_t s_min; /* most negative static min and where */
-  double dmax; size_t s_dmax;/* largest recorded max anywhere */
-} bd_scan;
-
-static bd_scan scan_kind(const bd_influence *il, const bd_track *tr, size_t n,
-                         const double *force, const double *offset, size_t n_axles) {
+/* The extremes of one response kind over all its sections: the static part
+ * (exact, speed-independent) and the largest recorded maximum. */
+static bd_scan scan_static(const bd_influence *il, size_t n, const double *force,
+                           const double *offset, size_t n_axles) {
   bd_scan sc = {-INFINITY, 0, INFINITY, 0, -INFINITY, 0};
   for (size_t s = 0; s < n; s++) {
     bd_extreme e = bd_influence_extreme(il, s, force, offset, n_axles, 0.0);
@@ -410,12 +420,46 @@ static bd_scan scan_kind(const bd_influence *il, const bd_track *tr, size_t n,
       sc.smin = e.min;
       sc.s_min = s;
     }
-    if (tr[s].max > sc.dmax) {
-      sc.dmax = tr[s].max;
-      sc.s_dmax = s;
-    }
   }
   return sc;
+}
+
+static void scan_dynamic(bd_scan *sc, const bd_track *tr, size_t n) {
+  sc->dmax = -INFINITY;
+  for (size_t s = 0; s < n; s++)
+    if (tr[s].max > sc->dmax) {
+      sc->dmax = tr[s].max;
+      sc->s_dmax = s;
+    }
+}
+
+/* Static extremes of the vehicle, from the cache when it is the last one
+ * asked for (a speed sweep asks for the same vehicle at every speed).  The
+ * cache is the only state bd_response_daf writes: logically const, and the
+ * object is documented as not thread-safe.  Without memory for the key the
+ * extremes are computed and not cached. */
+static void static_extremes(const bd_response *rc, const double *force,
+                            const double *offset, size_t n, bd_scan sc[3]) {
+  bd_response *r = (bd_response *)rc; /* allocated non-const by bd_response_alloc */
+  if (r->veh_valid && r->veh_n == n && memcmp(r->veh, force, n * sizeof *force) == 0 &&
+      memcmp(r->veh + n, offset, n * sizeof *offset) == 0) {
+    memcpy(sc, r->veh_scan, sizeof r->veh_scan);
+    return;
+  }
+  sc[0] = scan_static(r->il_w, r->ns, force, offset, n);
+  sc[1] = scan_static(r->il_m, r->ns, force, offset, n);
+  sc[2] = scan_static(r->il_r, r->nsup, force, offset, n);
+  r->veh_valid = 0;
+  if (r->veh_n != n) {
+    free(r->veh);
+    r->veh = malloc(2 * n * sizeof *r->veh);
+    r->veh_n = r->veh ? n : 0;
+  }
+  if (!r->veh) return;
+  memcpy(r->veh, force, n * sizeof *force);
+  memcpy(r->veh + n, offset, n * sizeof *offset);
+  memcpy(r->veh_scan, sc, sizeof r->veh_scan);
+  r->veh_valid = 1;
 }
 
 static bd_status ratio(double num, double den, const char *what, double *out,
@@ -443,7 +487,12 @@ bd_status bd_response_daf(const bd_response *r, const double *force, const doubl
     return bd_error_set(err, BD_ERR_INPUT, fn, "no instant recorded (0 time steps)");
 
   bd_status worst = BD_OK;
-  bd_scan w = scan_kind(r->il_w, r->tr_w, r->ns, force, offset, n_axles);
+  bd_scan sc[3];
+  static_extremes(r, force, offset, n_axles, sc);
+  scan_dynamic(&sc[0], r->tr_w, r->ns);
+  scan_dynamic(&sc[1], r->tr_m, r->ns);
+  scan_dynamic(&sc[2], r->tr_r, r->nsup);
+  bd_scan w = sc[0];
   out->static_max_deflection = w.smax;
   out->x_static_deflection = r->x[w.s_max];
   out->dynamic_max_deflection = r->tr_w[w.s_max].max;
@@ -454,7 +503,7 @@ bd_status bd_response_daf(const bd_response *r, const double *force, const doubl
   if ((st = ratio(w.dmax, w.smax, "deflection FDAF", &out->fdaf_deflection, err)) != BD_OK)
     worst = st;
 
-  bd_scan mo = scan_kind(r->il_m, r->tr_m, r->ns, force, offset, n_axles);
+  bd_scan mo = sc[1];
   out->static_max_moment = mo.smax;
   out->x_static_moment = r->x[mo.s_max];
   out->dynamic_max_moment = r->tr_m[mo.s_max].max;
@@ -472,7 +521,7 @@ bd_status bd_response_daf(const bd_response *r, const double *force, const doubl
                     err)) != BD_OK) worst = st;
   }
 
-  bd_scan re = scan_kind(r->il_r, r->tr_r, r->nsup, force, offset, n_axles);
+  bd_scan re = sc[2];
   out->static_max_reaction = re.smax;
   out->support_static_reaction = re.s_max;
   out->dynamic_max_reaction = r->tr_r[re.s_max].max;

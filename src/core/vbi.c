@@ -216,6 +216,7 @@ typedef struct {
   double t_trial0;           /* its start [s] */
   /* scratch */
   double *tmp, *tmp2;
+  double *scratch;           /* 2 n_modes */
   double x_hist[BD_VBI_MAX_CONTACTS], f_hist[BD_VBI_MAX_CONTACTS], g_hist[BD_VBI_MAX_CONTACTS];
   double speed_hist[BD_VBI_MAX_VEHICLES];
 } ws_t;
@@ -234,6 +235,7 @@ static void ws_free(ws_t *w) {
   free(w->Ad);
   free(w->bd);
   free(w->tmp);
+  free(w->scratch);
   gsl_permutation_free(w->perm);
 }
 
@@ -343,9 +345,10 @@ static bd_status ws_alloc(ws_t *w, size_t nmax) {
   w->Ad = calloc(nmax * nmax, sizeof(double));
   w->bd = calloc(nmax, sizeof(double));
   w->tmp = calloc(2 * nmax, sizeof(double));
+  w->scratch = calloc(2 * w->nm + 2, sizeof(double));
   w->perm = gsl_permutation_alloc(nmax);
   if (!w->omega || !w->zeta || !w->Mv || !w->Cv || !w->Kv || !w->block || !w->phi ||
-      !w->dphi || !w->Ad || !w->bd || !w->tmp || !w->perm)
+      !w->dphi || !w->Ad || !w->bd || !w->tmp || !w->scratch || !w->perm)
     return BD_ERR_NOMEM;
   w->v = w->u + (n + 1);
   w->a = w->v + (n + 1);
@@ -675,9 +678,10 @@ static bd_status solve(ws_t *w, double t1, double h, bd_error *err) {
     double du = w->u1[i] - w->u[i];
     w->v1[i] = k.a1 * du - w->v[i];
     w->a1[i] = k.a0 * du - k.a2 * w->v[i] - k.a3 * w->a[i];
-    if (!isfinite(w->u1[i]))
+    if (!isfinite(w->u1[i])) {
       return bd_error_set(err, BD_ERR_NUMERIC, "bd_vbi_run",
                           "non-finite state at t = %g s, h = %g s", t1, h);
+    }
   }
   return BD_OK;
 }
@@ -736,6 +740,71 @@ static void trial_forces(ws_t *w) {
   }
 }
 
+/* Mass of global DOF i [kg or kg m^2]; bridge modes have unit modal mass. */
+static double dof_mass(const ws_t *w, size_t i) { return i < w->nm ? 1.0 : w->Mv[i - w->nm]; }
+
+/* A constraint g.u = c(t) that starts to act (a slider locks, a rigid tyre
+ * lands) must also hold for the rates: project the Newmark velocity and
+ * acceleration onto g.v = rate, g.a = 0.  If g touches a massless DOF only
+ * that DOF is corrected (it carries no momentum); otherwise the correction is
+ * mass-weighted, M^-1 g (g^T M^-1 g)^-1 (the momentum-conserving plastic
+ * impact).  Without it the trapezoidal rule carries the velocity mismatch as
+ * an undamped +-v oscillation, which the next event amplifies. */
+static void project_rates(ws_t *w, const double *g, double rate) {
+  size_t jm = NONE;
+  for (size_t i = 0; i < w->n; i++)
+    if (g[i] != 0.0 && dof_mass(w, i) <= 0.0) {
+      jm = i;
+      break;
+    }
+  double gv = -rate, ga = 0.0, gwg = 0.0;
+  for (size_t i = 0; i < w->n; i++) {
+    gv += g[i] * w->v[i];
+    ga += g[i] * w->a[i];
+    if (jm == NONE && g[i] != 0.0) gwg += g[i] * g[i] / dof_mass(w, i);
+  }
+  if (jm != NONE) {
+    w->v[jm] -= gv / g[jm];
+    w->a[jm] -= ga / g[jm];
+    return;
+  }
+  if (!(gwg > 0.0)) return;
+  for (size_t i = 0; i < w->n; i++)
+    if (g[i] != 0.0) {
+      double c = g[i] / dof_mass(w, i) / gwg;
+      w->v[i] -= c * gv;
+      w->a[i] -= c * ga;
+    }
+}
+
+/* The constraint vector of a rigid tyre at its accepted position and the
+ * rate of its ground, or of a friction slider. */
+static void lock_rates_contact(ws_t *w, size_t c) {
+  contact_t *C = &w->con[c];
+  double *g = w->tmp, *ph = w->scratch, *dp = w->scratch + w->nm, rate = 0.0;
+  for (size_t i = 0; i < w->n; i++) g[i] = 0.0;
+  g[C->dof] = 1.0;
+  if (w->active && on_bridge(w, C->x)) {
+    bd_modes_eval(w->m, C->x, ph, dp, NULL);
+    double vc = contact_speed(w, C);
+    for (size_t i = 0; i < w->nm; i++) {
+      g[i] = -ph[i];
+      rate += vc * dp[i] * w->u[i]; /* convective ground rate */
+    }
+  }
+  rate -= contact_speed(w, C) * road_s(w, C->x);
+  project_rates(w, g, rate);
+}
+
+static void lock_rates_friction(ws_t *w, const friction_t *F) {
+  double *g = w->tmp;
+  for (size_t i = 0; i < w->n; i++) g[i] = 0.0;
+  g[F->dof_a] = 1.0;
+  g[F->dof_z] = -1.0;
+  if (F->dof_t != NONE) g[F->dof_t] = -F->coef_t;
+  project_rates(w, g, 0.0);
+}
+
 /* Switch the state of event e (contacts first, then frictions) at the
  * accepted state. */
 static void switch_event(ws_t *w, size_t e, double t, bd_vbi_result *out) {
@@ -754,6 +823,7 @@ static void switch_event(ws_t *w, size_t e, double t, bd_vbi_result *out) {
       out->n_contact_loss++;
     } else {
       C->contact = 1;
+      if (C->rigid) lock_rates_contact(w, e);
     }
     C->g0 = 0.0;
     C->locked = 1;
@@ -766,11 +836,11 @@ static void switch_event(ws_t *w, size_t e, double t, bd_vbi_result *out) {
       F->force = (double)F->state * F->Flim;
       F->state = 0;
       F->lock = fr_delta(F, w->u);
+      lock_rates_friction(w, F);
     }
     F->g0 = 0.0;
     F->locked = 1;
     out->n_slip_changes++;
-    if (getenv("BD_VBI_DEBUG")) fprintf(stderr, "slip change t=%.6f state=%d force=%g\n", t, F->state, F->force);
   }
   w->factor_valid = 0;
 }
@@ -1228,7 +1298,11 @@ static bd_status run_once(const bd_modes *m, bd_response *resp, const bd_road *r
     out->force_ratio[c] = out->static_force[c] > 0.0 ? out->max_force[c] / out->static_force[c]
                                                     : 0.0;
   }
-  if (st == BD_OK && resp) {
+  if (st == BD_OK && resp && !w.active) {
+    /* every vehicle stopped (or the run ended) before the bridge: nothing
+     * was recorded, the DAF is reported as 0 */
+    memset(&out->daf, 0, sizeof out->daf);
+  } else if (st == BD_OK && resp) {
     /* static reference: the platoon as it started (offsets behind the
      * leading front axle; a -x crossing mirrors the offsets) */
     double force[BD_VBI_MAX_CONTACTS], offset[BD_VBI_MAX_CONTACTS];

@@ -1,0 +1,89 @@
+/* bridgedyn/sim.h - the simulation driver: every speed x every road profile.
+ *
+ * For the analysis described by a bd_model (vehicles, speeds, road, options),
+ * runs one coupled crossing (bd_vbi_run) per (speed, profile) and summarises
+ * the DAFs over the profiles of each speed with bd_stats (mean, standard
+ * deviation, confidence interval of the mean, characteristic mean + k sigma).
+ *
+ * Determinism: profile k is built from (road.seed, k) (road.h), the same for
+ * every speed, and every task writes only its own slot, so results are
+ * identical for any number of threads.  Parallel with OpenMP over the
+ * flattened (speed, profile) tasks; each thread owns its bd_response.
+ * The roads are built once, before the sweep, and shared read-only.
+ *
+ * Vehicles: an entry's own speed (has_speed) overrides the sweep speed; start
+ * positions are the entry's start, else `headway` behind the previous
+ * vehicle's start, else the solver default (bd_vbi: on the approach with a
+ * road, at the bridge entry without).
+ */
+#ifndef BRIDGEDYN_SIM_H
+#define BRIDGEDYN_SIM_H
+
+#include <stddef.h>
+
+#include "bridgedyn/error.h"
+#include "bridgedyn/model.h"
+#include "bridgedyn/modes.h"
+#include "bridgedyn/stats.h"
+#include "bridgedyn/vbi.h"
+
+/* Results of one speed. */
+typedef struct {
+  double speed;               /* sweep speed [m/s] */
+  size_t n_profiles;
+  bd_stats daf_deflection;    /* over the profiles */
+  bd_stats daf_moment;        /* DAmF */
+  bd_stats fdaf_deflection;
+  bd_stats fdaf_moment;       /* FDAmF */
+  bd_daf first;               /* profile 0 in full (sections, times, statics) */
+  double dt;                  /* step used (profile 0) [s] */
+  size_t steps;
+  double max_force_ratio;     /* largest tyre force / static, any axle, any profile */
+  size_t max_force_axle;      /* contact index of it */
+  size_t contact_losses;      /* all profiles together */
+  int has_loss;
+  bd_vbi_event first_loss;    /* first loss of the first profile that had one */
+  size_t profile_first_loss;
+  int stopped;                /* a braking vehicle stopped (profile 0) */
+  double min_speed;           /* [m/s] (profile 0) */
+} bd_sim_speed;
+
+typedef struct {
+  size_t i_critical;          /* index of the largest mean deflection DAF */
+  size_t i_moment;            /* index of the largest mean moment DAF */
+  size_t i_characteristic;    /* index of the largest characteristic moment DAF */
+  /* convergence check at the critical speed, profile 0 (dt vs dt/2) */
+  int convergence_checked;
+  double convergence_dt;      /* [s] */
+  double convergence_daf;     /* moment DAF with dt/2 */
+  double convergence_change;  /* relative change of the moment DAF [-] */
+  double convergence_change_deflection;
+} bd_sim_summary;
+
+typedef void (*bd_sim_progress_fn)(void *ctx, size_t done, size_t total);
+
+typedef struct {
+  int threads;                  /* 0: OpenMP default */
+  bd_sim_progress_fn progress;  /* called from one thread; may be NULL */
+  void *progress_ctx;
+  bd_response_params response;  /* response grid */
+} bd_sim_options;
+
+bd_sim_options bd_sim_options_default(void);
+
+/* The bd_vbi_params of the model's analysis options. */
+bd_vbi_params bd_sim_vbi_params(const bd_model *md);
+
+/* The vehicles of the crossing at sweep speed v [m/s] into veh[BD_MAX_VEHICLES]. */
+size_t bd_sim_vehicles(const bd_model *md, double v, bd_vbi_vehicle *veh);
+
+/* Build the model's road profiles (n = md->road.n_profiles, or 1); roads[k]
+ * NULL for a smooth road.  Free with bd_sim_roads_free. */
+bd_status bd_sim_roads(const bd_model *md, bd_road **roads, size_t *n, bd_error *err);
+void bd_sim_roads_free(bd_road **roads, size_t n);
+
+/* The whole sweep: out[md->speeds.n], summary.  modes from bd_modes_solve. */
+bd_status bd_sim_run(const bd_model *md, const bd_modes *m, const bd_sim_options *o,
+                     bd_sim_speed *out, bd_sim_summary *summary, bd_error *err);
+
+#endif

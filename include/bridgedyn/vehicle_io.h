@@ -1,0 +1,32 @@
+/* bridgedyn/vehicle_io.h - read a planar vehicle (bd_vehicle) from JSON.
+ *
+ * The general vehicle layout of vehicle.h ("bodies", "axles", "joints"; every
+ * dimensional value a JSON number in SI or a "value unit" string) is read by
+ * one parser in src/io/vehicle_io.c, used both for the library files
+ * rules/vehicles/<id>.json and for a "model": "general" vehicle written
+ * inline in an input file (input.h).
+ *
+ * Library files also carry "id" (must equal the file name without .json),
+ * "name", "source" and "notes" (text), and may carry "description" and
+ * "comment" anywhere.  Unknown keys are errors.  The vehicle is checked with
+ * bd_vehicle_check (signs, indices, static equilibrium).
+ *
+ * Errors: BD_ERR_IO when the file cannot be read, BD_ERR_INPUT otherwise,
+ * with err->file = the library file and err->where = the JSON path in it
+ * ("$.axles[1].tyre.stiffness").
+ */
+#ifndef BRIDGEDYN_VEHICLE_IO_H
+#define BRIDGEDYN_VEHICLE_IO_H
+
+#include <stddef.h>
+
+#include "bridgedyn/error.h"
+#include "bridgedyn/vehicle.h"
+
+/* Read the library file at path into *out and its "name" (or, when absent,
+ * its "id") into name[name_size] (name may be NULL).  *out is unspecified on
+ * error. */
+bd_status bd_vehicle_io_load(const char *path, bd_vehicle *out, char *name, size_t name_size,
+                             bd_error *err);
+
+#endif

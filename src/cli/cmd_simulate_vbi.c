@@ -1,0 +1,275 @@
+/* cmd_simulate_vbi.c - `simulate` with vehicle-bridge interaction: sprung
+ * vehicles, road profiles, Monte Carlo statistics (bd_sim), progress on a
+ * terminal, the JSON result and the time history of one run. */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "bridgedyn/sim.h"
+#include "cli.h"
+
+typedef struct {
+  int tty;
+} progress_ctx;
+
+static void progress(void *ctx, size_t done, size_t total) {
+  progress_ctx *p = ctx;
+  if (!p->tty) return;
+  fprintf(stderr, "\rsimulate: %zu / %zu crossings", done, total);
+  if (done == total) fprintf(stderr, "\n");
+  fflush(stderr);
+}
+
+static void print_table(const bd_model *md, const bd_sim_speed *res, const bd_sim_summary *sum) {
+  size_t np = res[0].n_profiles;
+  printf("Vehicle-bridge interaction: %zu vehicle%s, %zu road profile%s per speed\n",
+         md->n_vehicles, md->n_vehicles > 1 ? "s" : "", np, np > 1 ? "s" : "");
+  printf("  %9s %9s %9s %9s %9s %9s %9s %8s %6s\n", "v [m/s]", "v [km/h]", "DAF_w", "DAF_M",
+         "sd_M", "char_M", "FDAF_M", "F/Fst", "loss");
+  for (size_t k = 0; k < md->speeds.n; k++) {
+    const bd_sim_speed *s = &res[k];
+    printf("  %9.3f %9.2f %9.4f %9.4f %9.4f %9.4f %9.4f %8.3f %6zu\n", s->speed, 3.6 * s->speed,
+           s->daf_deflection.mean, s->daf_moment.mean, s->daf_moment.sd,
+           s->daf_moment.characteristic, s->fdaf_moment.mean, s->max_force_ratio,
+           s->contact_losses);
+  }
+  const bd_sim_speed *c = &res[sum->i_critical], *mm = &res[sum->i_moment];
+  printf("Maximum mean deflection DAF %.4f at %.3f m/s (%.2f km/h): critical speed\n",
+         c->daf_deflection.mean, c->speed, 3.6 * c->speed);
+  printf("Maximum mean moment DAF (DAmF) %.4f at %.3f m/s; characteristic (mean + %.3g sd) %.4f\n",
+         mm->daf_moment.mean, mm->speed, md->analysis.characteristic_k,
+         res[sum->i_characteristic].daf_moment.characteristic);
+  if (sum->convergence_checked)
+    printf("Convergence: dt/2 = %.3g s at the critical speed changes the moment DAF by %.3f%% "
+           "(deflection %.3f%%)%s\n",
+           sum->convergence_dt, 100.0 * sum->convergence_change,
+           100.0 * sum->convergence_change_deflection,
+           sum->convergence_change > 0.005 ? "  WARNING: above 0.5%, reduce analysis.dt" : "");
+}
+
+static void json_stats(bd_jdoc *d, bd_jnode *parent, const char *key, const bd_stats *s) {
+  bd_jnode *o = bd_jdoc_add_object(d, parent, key);
+  bd_jdoc_add_int(d, o, "n", (long)s->n);
+  bd_jdoc_add_number(d, o, "mean", s->mean);
+  bd_jdoc_add_number(d, o, "sd", s->sd);
+  bd_jdoc_add_number(d, o, "min", s->min);
+  bd_jdoc_add_number(d, o, "max", s->max);
+  bd_jdoc_add_number(d, o, "confidence", s->confidence);
+  bd_jdoc_add_bool(d, o, "ci_defined", s->ci_defined);
+  bd_jdoc_add_number(d, o, "ci_low", s->ci_low);
+  bd_jdoc_add_number(d, o, "ci_high", s->ci_high);
+  bd_jdoc_add_number(d, o, "k", s->k);
+  bd_jdoc_add_number(d, o, "characteristic", s->characteristic);
+}
+
+static void json_speed(bd_jdoc *d, bd_jnode *o, const bd_model *md, const bd_modes *m,
+                       const bd_sim_speed *s) {
+  bd_jdoc_add_number(d, o, "speed", s->speed);
+  bd_jdoc_add_number(d, o, "alpha", s->speed / (2.0 * md->bridge.span[0] * bd_modes_frequency(m, 0)));
+  bd_jdoc_add_number(d, o, "dt", s->dt);
+  bd_jdoc_add_int(d, o, "steps", (long)s->steps);
+  bd_jdoc_add_int(d, o, "profiles", (long)s->n_profiles);
+  bd_jdoc_add_number(d, o, "daf_deflection", s->daf_deflection.mean);
+  bd_jdoc_add_number(d, o, "daf_moment", s->daf_moment.mean);
+  bd_jdoc_add_number(d, o, "fdaf_deflection", s->fdaf_deflection.mean);
+  bd_jdoc_add_number(d, o, "fdaf_moment", s->fdaf_moment.mean);
+  bd_jdoc_add_number(d, o, "static_max_deflection", s->first.static_max_deflection);
+  bd_jdoc_add_number(d, o, "dynamic_max_deflection", s->first.dynamic_max_deflection);
+  bd_jnode *st = bd_jdoc_add_object(d, o, "statistics");
+  json_stats(d, st, "daf_deflection", &s->daf_deflection);
+  json_stats(d, st, "daf_moment", &s->daf_moment);
+  json_stats(d, st, "fdaf_deflection", &s->fdaf_deflection);
+  json_stats(d, st, "fdaf_moment", &s->fdaf_moment);
+  cli_json_daf(d, bd_jdoc_add_object(d, o, "profile0"), &s->first);
+  bd_jdoc_add_number(d, o, "max_axle_force_ratio", s->max_force_ratio);
+  bd_jdoc_add_int(d, o, "max_axle_force_contact", (long)s->max_force_axle);
+  bd_jnode *cl = bd_jdoc_add_object(d, o, "contact_loss");
+  bd_jdoc_add_int(d, cl, "count", (long)s->contact_losses);
+  if (s->has_loss) {
+    bd_jnode *f = bd_jdoc_add_object(d, cl, "first");
+    bd_jdoc_add_int(d, f, "profile", (long)s->profile_first_loss);
+    bd_jdoc_add_number(d, f, "t", s->first_loss.t);
+    bd_jdoc_add_number(d, f, "x", s->first_loss.x);
+    bd_jdoc_add_int(d, f, "vehicle", (long)s->first_loss.vehicle);
+    bd_jdoc_add_int(d, f, "axle", (long)s->first_loss.axle);
+  }
+  if (s->stopped) bd_jdoc_add_number(d, o, "stopped_min_speed", s->min_speed);
+}
+
+static void json_result(bd_jdoc *d, const bd_model *md, const bd_modes *m,
+                        const bd_sim_speed *res, const bd_sim_summary *sum) {
+  bd_jnode *a = bd_jdoc_add_object(d, NULL, "analysis");
+  bd_jdoc_add_string(d, a, "model", "vehicle-bridge interaction (Newmark average acceleration)");
+  bd_jdoc_add_string(d, a, "modes_method",
+                     bd_modes_method_used(m) == BD_MODES_CLOSED_FORM ? "closed_form" : "fe");
+  bd_jdoc_add_int(d, a, "modes", (long)bd_modes_count(m));
+  bd_jdoc_add_number(d, a, "f1", bd_modes_frequency(m, 0));
+  bd_jdoc_add_number(d, a, "damping_ratio", md->bridge.damping_ratio);
+  bd_jdoc_add_int(d, a, "vehicles", (long)md->n_vehicles);
+  bd_jdoc_add_int(d, a, "road_profiles", (long)res[0].n_profiles);
+  bd_jdoc_add_int(d, a, "road_seed", (long)md->road.params.seed);
+  bd_jdoc_add_number(d, a, "characteristic_k", md->analysis.characteristic_k);
+  bd_jdoc_add_string(d, a, "daf_definition", cli_daf_definition);
+  bd_jdoc_add_string(d, a, "statistics_definition",
+                     "per speed over the road profiles: mean, sample sd (n-1), min, max, "
+                     "Student-t confidence interval of the mean, characteristic = mean + k sd; "
+                     "results[].daf_* are the means");
+  bd_jnode *arr = bd_jdoc_add_array(d, NULL, "results");
+  for (size_t k = 0; k < md->speeds.n; k++)
+    json_speed(d, bd_jdoc_add_object(d, arr, NULL), md, m, &res[k]);
+  bd_jnode *x = bd_jdoc_add_object(d, NULL, "max");
+  bd_jdoc_add_number(d, x, "daf_deflection", res[sum->i_critical].daf_deflection.mean);
+  bd_jdoc_add_number(d, x, "speed_deflection", res[sum->i_critical].speed);
+  bd_jdoc_add_number(d, x, "daf_moment", res[sum->i_moment].daf_moment.mean);
+  bd_jdoc_add_number(d, x, "speed_moment", res[sum->i_moment].speed);
+  bd_jdoc_add_number(d, x, "characteristic_daf_moment",
+                     res[sum->i_characteristic].daf_moment.characteristic);
+  bd_jdoc_add_number(d, x, "speed_characteristic", res[sum->i_characteristic].speed);
+  bd_jdoc_add_number(d, NULL, "critical_speed", res[sum->i_critical].speed);
+  bd_jdoc_add_string(d, NULL, "critical_speed_definition",
+                     "speed of the largest mean deflection DAF over the speeds analysed");
+  if (sum->convergence_checked) {
+    bd_jnode *c = bd_jdoc_add_object(d, NULL, "convergence");
+    bd_jdoc_add_number(d, c, "speed", res[sum->i_critical].speed);
+    bd_jdoc_add_number(d, c, "dt", res[sum->i_critical].dt);
+    bd_jdoc_add_number(d, c, "dt_half", sum->convergence_dt);
+    bd_jdoc_add_number(d, c, "daf_moment_half_dt", sum->convergence_daf);
+    bd_jdoc_add_number(d, c, "relative_change_moment", sum->convergence_change);
+    bd_jdoc_add_number(d, c, "relative_change_deflection", sum->convergence_change_deflection);
+    bd_jdoc_add_bool(d, c, "converged", sum->convergence_change <= 0.005);
+  }
+}
+
+/* ---- time history of one run ---- */
+
+typedef struct {
+  FILE *f;
+  const bd_model *md;
+  size_t n_out;
+  size_t sec[BD_MAX_OUTPUT_SECTIONS + BD_MAX_SPANS];
+  int header_done;
+} hist_ctx;
+
+static void hist_header(hist_ctx *c, const bd_vbi_state *s) {
+  fprintf(c->f, "# bridgedyn time history (vehicle-bridge interaction): deflection [m] positive "
+                "down, moment [N m] sagging positive, tyre forces [N], vehicle DOFs [m or rad] "
+                "positive down / nose down\n");
+  fprintf(c->f, "t_s,x_front_m,recording");
+  for (size_t k = 0; k < c->n_out; k++) {
+    double x = bd_response_section_x(s->resp, c->sec[k]);
+    fprintf(c->f, ",w_at_%.3fm_m,M_at_%.3fm_Nm", x, x);
+  }
+  for (size_t j = 0; j < s->n_contacts; j++) fprintf(c->f, ",x_contact%zu_m,F_contact%zu_N", j + 1, j + 1);
+  for (size_t j = 0; j < s->n_vehicle_dofs; j++) fprintf(c->f, ",u%zu", j + 1);
+  fprintf(c->f, "\n");
+  c->header_done = 1;
+}
+
+static void hist_row(void *ctx, const bd_vbi_state *s) {
+  hist_ctx *c = ctx;
+  if (!s->resp) return;
+  if (!c->header_done) {
+    c->n_out = 0;
+    for (size_t k = 0; k < c->md->analysis.n_output_sections; k++)
+      c->sec[c->n_out++] = bd_response_find(s->resp, c->md->analysis.output_section[k]);
+    for (size_t sp = 0; c->n_out == 0 && sp < c->md->bridge.n_spans; sp++)
+      c->sec[c->n_out++] = bd_response_find(
+          s->resp, bd_bridge_support_x(&c->md->bridge, sp) + 0.5 * c->md->bridge.span[sp]);
+    if (c->md->analysis.n_output_sections == 0)
+      for (size_t sp = 1; sp < c->md->bridge.n_spans; sp++)
+        c->sec[c->n_out++] = bd_response_find(
+            s->resp, bd_bridge_support_x(&c->md->bridge, sp) + 0.5 * c->md->bridge.span[sp]);
+    hist_header(c, s);
+  }
+  fprintf(c->f, "%.6f,%.4f,%d", s->t, s->n_contacts ? s->x_contact[0] : 0.0, s->recording);
+  for (size_t k = 0; k < c->n_out; k++)
+    fprintf(c->f, ",%.9e,%.6e", bd_response_current_deflection(s->resp, c->sec[k]),
+            bd_response_current_moment(s->resp, c->sec[k]));
+  for (size_t j = 0; j < s->n_contacts; j++) fprintf(c->f, ",%.4f,%.6e", s->x_contact[j], s->force[j]);
+  for (size_t j = 0; j < s->n_vehicle_dofs; j++) fprintf(c->f, ",%.6e", s->u[j]);
+  fprintf(c->f, "\n");
+}
+
+static int write_history(const cli_options *o, const bd_model *md, const bd_modes *m,
+                         double v) {
+  bd_error err;
+  bd_error_init(&err);
+  char tmp[4200];
+  hist_ctx c = {cli_tmp_open(o->csv_out, tmp, sizeof tmp, &err), md, 0, {0}, 0};
+  if (!c.f) return cli_fail(&err);
+  bd_road *roads[1] = {NULL};
+  bd_model *one = malloc(sizeof *one);
+  bd_status st = one ? BD_OK : bd_error_set(&err, BD_ERR_NOMEM, "simulate", "out of memory");
+  size_t n = 0;
+  bd_response *r = NULL;
+  if (st == BD_OK) {
+    *one = *md;
+    one->road.n_profiles = 1; /* profile 0 only */
+    st = bd_sim_roads(one, roads, &n, &err);
+  }
+  bd_response_params rp = cli_response_params(md);
+  if (st == BD_OK)
+    st = bd_response_alloc(m, &rp, md->analysis.output_section, md->analysis.n_output_sections,
+                           &r, &err);
+  if (st == BD_OK) {
+    bd_vbi_vehicle veh[BD_MAX_VEHICLES];
+    size_t nv = bd_sim_vehicles(md, v, veh);
+    bd_vbi_params vp = bd_sim_vbi_params(md);
+    bd_vbi_result res;
+    st = bd_vbi_run(m, r, roads[0], veh, nv, &vp, hist_row, &c, &res, &err);
+  }
+  bd_response_free(r);
+  bd_sim_roads_free(roads, n);
+  free(one);
+  return cli_tmp_commit(c.f, tmp, o->csv_out, st == BD_OK, &err);
+}
+
+static void warnings(const bd_model *md, const bd_sim_speed *res) {
+  size_t losses = 0;
+  for (size_t k = 0; k < md->speeds.n; k++) losses += res[k].contact_losses;
+  if (losses)
+    fprintf(stderr, "bridgedyn: warning: %zu loss%s of tyre contact (the wheel left the deck); "
+                    "see results[].contact_loss\n", losses, losses > 1 ? "es" : "");
+  for (size_t k = 0; k < md->n_vehicles; k++)
+    if (fabs(md->vehicles[k].initial_bounce) > 1.0)
+      fprintf(stderr, "bridgedyn: warning: $.vehicles[%zu].initial_bounce: |A_v| = %.3g > 1 "
+                      "means loss of contact on entry\n", k, fabs(md->vehicles[k].initial_bounce));
+}
+
+int cli_simulate_vbi(const cli_options *o, const bd_model *md) {
+  bd_error err;
+  bd_error_init(&err);
+  bd_modes_params mp = cli_modes_params(md);
+  bd_modes *m = NULL;
+  bd_sim_speed *res = calloc(md->speeds.n ? md->speeds.n : 1, sizeof *res);
+  bd_sim_summary sum;
+  progress_ctx pc = {!o->quiet && isatty(fileno(stderr))};
+  bd_sim_options so = bd_sim_options_default();
+  so.threads = o->threads;
+  so.progress = progress;
+  so.progress_ctx = &pc;
+  so.response = cli_response_params(md);
+  bd_status st = res ? bd_modes_solve(&md->bridge, &mp, &m, &err)
+                     : bd_error_set(&err, BD_ERR_NOMEM, "simulate", "out of memory");
+  if (st == BD_OK) st = bd_sim_run(md, m, &so, res, &sum, &err);
+  int rc = st == BD_OK ? 0 : cli_fail(&err);
+  if (rc == 0) {
+    if (!o->quiet) print_table(md, res, &sum);
+    if (!o->quiet) warnings(md, res);
+    if (o->json_out) {
+      bd_jdoc *d = bd_jdoc_alloc();
+      cli_add_program(d, "simulate", md);
+      json_result(d, md, m, res, &sum);
+      rc = cli_write_json(d, o->json_out);
+      bd_jdoc_free(d);
+    }
+    if (rc == 0 && o->csv_out)
+      rc = write_history(o, md, m, o->history_speed > 0 ? o->history_speed : res[sum.i_critical].speed);
+  }
+  free(res);
+  bd_modes_free(m);
+  return rc;
+}

@@ -1,0 +1,272 @@
+/* sim.c - the simulation driver: speeds x road profiles, statistics,
+ * convergence check.  See sim.h.
+ *
+ * Work is split as flat tasks k = speed * n_profiles + profile so that OpenMP's
+ * dynamic schedule balances slow (low-speed) and fast crossings; results land
+ * in per-task slots and are reduced in index order afterwards, which keeps the
+ * output independent of the thread count.
+ */
+#include "bridgedyn/sim.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#ifdef BD_HAVE_OPENMP
+#include <omp.h>
+#endif
+
+bd_sim_options bd_sim_options_default(void) {
+  bd_sim_options o;
+  memset(&o, 0, sizeof o);
+  o.response = bd_response_params_default();
+  return o;
+}
+
+bd_vbi_params bd_sim_vbi_params(const bd_model *md) {
+  const bd_analysis *a = &md->analysis;
+  bd_vbi_params p = bd_vbi_params_default();
+  if (a->dt > 0) p.dt = a->dt;
+  if (a->steps_per_crossing > 0) p.steps_per_crossing = a->steps_per_crossing;
+  if (a->mode_fraction > 0) p.bridge_mode_fraction = a->mode_fraction;
+  if (a->vehicle_mode_fraction > 0) p.vehicle_mode_fraction = a->vehicle_mode_fraction;
+  p.free_vibration_time = a->free_vibration_time;
+  if (md->road.given) p.approach_length = md->road.params.approach_length;
+  p.convergence_check = 0; /* done once, at the critical speed (bd_sim_run) */
+  return p;
+}
+
+size_t bd_sim_vehicles(const bd_model *md, double v, bd_vbi_vehicle *veh) {
+  size_t n = md->n_vehicles < BD_MAX_VEHICLES ? md->n_vehicles : BD_MAX_VEHICLES;
+  double prev_start = NAN;
+  for (size_t k = 0; k < n; k++) {
+    const bd_vehicle_entry *e = &md->vehicles[k];
+    veh[k] = bd_vbi_vehicle_default(&e->vehicle);
+    veh[k].lane = e->lane;
+    veh[k].speed = e->has_speed ? e->speed : v;
+    veh[k].direction = e->direction < 0 ? -1 : 1;
+    veh[k].initial_bounce = e->initial_bounce;
+    veh[k].braking = e->braking;
+    veh[k].brake_x = e->brake_x;
+    veh[k].brake_ratio = e->brake_ratio;
+    veh[k].brake_rise_time = e->brake_rise_time;
+    if (e->has_start) {
+      veh[k].start_x = e->start_x;
+    } else if (k > 0 && e->headway > 0.0 && isfinite(prev_start)) {
+      veh[k].start_x = prev_start - veh[k].direction * e->headway;
+    }
+    if (k == 0 && !isfinite(veh[k].start_x)) {
+      /* The solver's default start, made explicit so that headways chain. */
+      double app = md->road.given ? md->road.params.approach_length : 0.0;
+      double L = bd_bridge_length(&md->bridge);
+      veh[k].start_x = veh[k].direction > 0 ? -app : L + app;
+    }
+    prev_start = veh[k].start_x;
+  }
+  return n;
+}
+
+static int road_is_smooth(const bd_model *md) {
+  const bd_road_spec *r = &md->road;
+  return !r->given || (r->params.iso_class == '\0' && !(r->params.gd_n0 > 0.0) &&
+                       r->n_features == 0 && r->n_measured == 0);
+}
+
+bd_status bd_sim_roads(const bd_model *md, bd_road **roads, size_t *n, bd_error *err) {
+  size_t np = md->road.n_profiles ? md->road.n_profiles : 1;
+  *n = np;
+  for (size_t k = 0; k < np; k++) roads[k] = NULL;
+  if (road_is_smooth(md)) return BD_OK;
+  bd_road_params p = bd_model_road_params(md);
+  bd_status st = BD_OK;
+#pragma omp parallel for schedule(dynamic)
+  for (long k = 0; k < (long)np; k++) {
+    bd_error e;
+    bd_error_init(&e);
+    if (bd_road_build(&p, (size_t)k, &roads[k], &e) != BD_OK) {
+#pragma omp critical
+      {
+        if (st == BD_OK) {
+          st = e.code;
+          *err = e;
+        }
+      }
+    }
+  }
+  if (st != BD_OK) bd_sim_roads_free(roads, np);
+  return st;
+}
+
+void bd_sim_roads_free(bd_road **roads, size_t n) {
+  if (!roads) return;
+  for (size_t k = 0; k < n; k++) {
+    bd_road_free(roads[k]);
+    roads[k] = NULL;
+  }
+}
+
+/* Per-task result slot. */
+typedef struct {
+  bd_status st;
+  bd_error err;
+  bd_vbi_result res;
+} task_slot;
+
+static void run_task(const bd_model *md, const bd_modes *m, bd_road *const *roads,
+                     size_t np, const bd_vbi_params *vp, bd_response *r, size_t k,
+                     task_slot *slot) {
+  bd_vbi_vehicle veh[BD_MAX_VEHICLES];
+  size_t iv = k / np, ip = k % np;
+  size_t nv = bd_sim_vehicles(md, md->speeds.v[iv], veh);
+  bd_error_init(&slot->err);
+  slot->st = bd_vbi_run(m, r, roads[ip], veh, nv, vp, NULL, NULL, &slot->res, &slot->err);
+}
+
+static bd_status run_tasks(const bd_model *md, const bd_modes *m, bd_road *const *roads,
+                           size_t np, const bd_sim_options *o, task_slot *slots,
+                           bd_error *err) {
+  size_t ntask = md->speeds.n * np, done = 0;
+  bd_vbi_params vp = bd_sim_vbi_params(md);
+  bd_status alloc_st = BD_OK;
+#ifdef BD_HAVE_OPENMP
+  if (o->threads > 0) omp_set_num_threads(o->threads);
+#endif
+#pragma omp parallel
+  {
+    bd_response *r = NULL;
+    bd_error e;
+    bd_error_init(&e);
+    bd_status ast = bd_response_alloc(m, &o->response, md->analysis.output_section,
+                                      md->analysis.n_output_sections, &r, &e);
+    if (ast != BD_OK) {
+#pragma omp critical
+      {
+        if (alloc_st == BD_OK) {
+          alloc_st = ast;
+          *err = e;
+        }
+      }
+    }
+#pragma omp for schedule(dynamic)
+    for (long k = 0; k < (long)ntask; k++) {
+      if (ast != BD_OK) continue;
+      run_task(md, m, roads, np, &vp, r, (size_t)k, &slots[k]);
+      size_t now;
+#pragma omp atomic capture
+      now = ++done;
+#ifdef BD_HAVE_OPENMP
+      if (omp_get_thread_num() == 0 && o->progress) o->progress(o->progress_ctx, now, ntask);
+#else
+      if (o->progress) o->progress(o->progress_ctx, now, ntask);
+#endif
+    }
+    bd_response_free(r);
+  }
+  if (alloc_st != BD_OK) return alloc_st;
+  for (size_t k = 0; k < ntask; k++)
+    if (slots[k].st != BD_OK) {
+      *err = slots[k].err;
+      return slots[k].st;
+    }
+  return BD_OK;
+}
+
+static bd_status reduce_speed(const bd_model *md, const task_slot *slots, size_t np,
+                              size_t iv, double *buf, bd_sim_speed *s, bd_error *err) {
+  const double conf = md->analysis.confidence > 0 ? md->analysis.confidence : 0.95;
+  const double kk = md->analysis.characteristic_k;
+  const task_slot *t = &slots[iv * np];
+  memset(s, 0, sizeof *s);
+  s->speed = md->speeds.v[iv];
+  s->n_profiles = np;
+  s->first = t[0].res.daf;
+  s->dt = t[0].res.dt;
+  s->steps = t[0].res.steps;
+  s->stopped = t[0].res.stopped;
+  s->min_speed = t[0].res.min_speed;
+  for (size_t p = 0; p < np; p++) {
+    const bd_vbi_result *r = &t[p].res;
+    for (size_t c = 0; c < r->n_contacts; c++)
+      if (r->force_ratio[c] > s->max_force_ratio) {
+        s->max_force_ratio = r->force_ratio[c];
+        s->max_force_axle = c;
+      }
+    s->contact_losses += r->n_contact_loss;
+    if (!s->has_loss && r->n_contact_loss > 0) {
+      s->has_loss = 1;
+      s->first_loss = r->contact_loss[0];
+      s->profile_first_loss = p;
+    }
+  }
+  struct {
+    size_t off;
+    bd_stats *dst;
+  } fields[] = {{offsetof(bd_daf, daf_deflection), &s->daf_deflection},
+                {offsetof(bd_daf, daf_moment), &s->daf_moment},
+                {offsetof(bd_daf, fdaf_deflection), &s->fdaf_deflection},
+                {offsetof(bd_daf, fdaf_moment), &s->fdaf_moment}};
+  for (size_t f = 0; f < sizeof fields / sizeof fields[0]; f++) {
+    for (size_t p = 0; p < np; p++)
+      buf[p] = *(const double *)((const char *)&t[p].res.daf + fields[f].off);
+    bd_status st = bd_stats_compute(buf, np, conf, kk, fields[f].dst, err);
+    if (st != BD_OK) return st;
+  }
+  return BD_OK;
+}
+
+static void find_extremes(const bd_sim_speed *out, size_t n, bd_sim_summary *sum) {
+  for (size_t k = 1; k < n; k++) {
+    if (out[k].daf_deflection.mean > out[sum->i_critical].daf_deflection.mean) sum->i_critical = k;
+    if (out[k].daf_moment.mean > out[sum->i_moment].daf_moment.mean) sum->i_moment = k;
+    if (out[k].daf_moment.characteristic > out[sum->i_characteristic].daf_moment.characteristic)
+      sum->i_characteristic = k;
+  }
+}
+
+/* Halve dt at the critical speed on profile 0 and compare. */
+static bd_status convergence(const bd_model *md, const bd_modes *m, bd_road *road,
+                             const bd_sim_options *o, const bd_sim_speed *crit,
+                             bd_sim_summary *sum, bd_error *err) {
+  bd_vbi_params vp = bd_sim_vbi_params(md);
+  vp.dt = 0.5 * crit->dt;
+  bd_vbi_vehicle veh[BD_MAX_VEHICLES];
+  size_t nv = bd_sim_vehicles(md, crit->speed, veh);
+  bd_response *r = NULL;
+  bd_vbi_result res;
+  bd_status st = bd_response_alloc(m, &o->response, md->analysis.output_section,
+                                   md->analysis.n_output_sections, &r, err);
+  if (st == BD_OK) st = bd_vbi_run(m, r, road, veh, nv, &vp, NULL, NULL, &res, err);
+  bd_response_free(r);
+  if (st != BD_OK) return st;
+  sum->convergence_checked = 1;
+  sum->convergence_dt = vp.dt;
+  sum->convergence_daf = res.daf.daf_moment;
+  sum->convergence_change = fabs(crit->first.daf_moment - res.daf.daf_moment) / res.daf.daf_moment;
+  sum->convergence_change_deflection =
+      fabs(crit->first.daf_deflection - res.daf.daf_deflection) / res.daf.daf_deflection;
+  return BD_OK;
+}
+
+bd_status bd_sim_run(const bd_model *md, const bd_modes *m, const bd_sim_options *o,
+                     bd_sim_speed *out, bd_sim_summary *sum, bd_error *err) {
+  memset(sum, 0, sizeof *sum);
+  if (md->speeds.n == 0) return bd_error_set(err, BD_ERR_INPUT, "$.speeds", "no speeds to analyse");
+  size_t np = md->road.n_profiles ? md->road.n_profiles : 1;
+  bd_road **roads = calloc(np, sizeof *roads);
+  task_slot *slots = calloc(md->speeds.n * np, sizeof *slots);
+  double *buf = calloc(np, sizeof *buf);
+  bd_status st = (roads && slots && buf) ? BD_OK
+                                         : bd_error_set(err, BD_ERR_NOMEM, "bd_sim_run", "out of memory");
+  if (st == BD_OK) st = bd_sim_roads(md, roads, &np, err);
+  if (st == BD_OK) st = run_tasks(md, m, roads, np, o, slots, err);
+  for (size_t iv = 0; st == BD_OK && iv < md->speeds.n; iv++)
+    st = reduce_speed(md, slots, np, iv, buf, &out[iv], err);
+  if (st == BD_OK) find_extremes(out, md->speeds.n, sum);
+  if (st == BD_OK && md->analysis.convergence_check)
+    st = convergence(md, m, roads[0], o, &out[sum->i_critical], sum, err);
+  bd_sim_roads_free(roads, np);
+  free(roads);
+  free(slots);
+  free(buf);
+  return st;
+}
