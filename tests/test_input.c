@@ -193,7 +193,7 @@ static void test_optional_blocks(void) {
      ",'analysis':{'modes':12,'elements_per_span':20,'method':'fe','dt':'1 ms','steps_per_crossing':500,"
      "'mode_fraction':0.1,'free_vibration_time':'2 s','sections_per_span':10,'output_sections':['10 m',5],"
      "'comment':'c'}"
-     ",'road':{'class':'A','seed':1,'profiles':[],'features':[]}",
+     ",'road':{'class':'A','seed':1,'profiles':3,'features':[]}",
      "every optional block");
   bd_test_int((long)model.lanes.n_lanes, 2, "lanes count");
   bd_test_rel(model.lanes.lane_width, 3.5, tol, "lane width");
@@ -329,12 +329,11 @@ static void test_types(void) {
       "$.bridge.section.type", "unknown value \"box\"", "section type");
   bad(NULL, "'model':'trucks','axles':[]", NULL, NULL, "$.vehicle.model",
       "unknown value \"trucks\"", "unknown vehicle model");
-  bad(NULL, "'model':'sprung_mass','mass':1000", NULL, NULL, "$.vehicle.model",
-      "vehicle model \"sprung_mass\" is not supported yet", "sprung mass not yet");
-  bad(NULL, "'model':'quarter_car'", NULL, NULL, "$.vehicle.model", "not supported yet",
-      "quarter car not yet");
-  bad(NULL, NULL, NULL, ",'vehicles':[]", "$.vehicles", "several vehicles are not supported yet",
-      "several vehicles not yet");
+  bad(NULL, "'model':'sprung_mass'", NULL, NULL, "$.vehicle", "missing required key 'mass'",
+      "sprung mass without mass");
+  bad(NULL, "'model':'quarter_car'", NULL, NULL, "$.vehicle", "missing required key 'sprung_mass'",
+      "quarter car without sprung mass");
+  bad(NULL, NULL, NULL, ",'vehicles':[]", "$.vehicles", "not both", "vehicle and vehicles");
   bad(NULL, NULL, "true", NULL, "$.speeds", "expected an array of speeds or a sweep",
       "speeds a boolean");
   bad(NULL, NULL, NULL, ",'road':'smooth'", "$.road", "expected an object", "road a string");

@@ -14,6 +14,7 @@
 #include <gsl/gsl_math.h>
 
 #include "bridgedyn/bridge.h"
+#include "bridgedyn/influence.h"
 #include "bridgedyn/modes.h"
 #include "bridgedyn/moving_force.h"
 #include "bridgedyn/response.h"
@@ -279,6 +280,88 @@ static void test_exact_static(void) {
   bd_modes_free(m2);
 }
 
+/* Static part against direct influence-line sums at every section, for
+ * layouts that exercise the statics paths of response.c (moments from
+ * reactions, deflections by closed-form integration for uniform EI, influence
+ * lines for varying EI, fixed-end moment, free end).  Independent reference:
+ * sum_j F_j bd_influence_eval on influence objects built here.  Both exact
+ * up to rounding; the FE influence lines carry the rounding of the FE solve
+ * (observed up to 2e-10 relative, three spans): tolerance 1e-9 of the largest
+ * value. */
+static void check_static_vs_il(const char *name, const bd_bridge *b) {
+  bd_modes *m = make_modes(b, 4, BD_MODES_FE);
+  bd_response *r = make_response(m, 16, NULL, 0);
+  double L = bd_bridge_length(b);
+  const double xf[] = {0.13 * L, 0.41 * L, 0.55 * L, 0.9 * L, 1.2 * L};
+  const double F[] = {7.0e4, 1.2e5, 1.2e5, 9.0e4, 3.0e5};
+  double q[MAXM];
+  quasi_static_q(m, 4, xf, F, q);
+  bd_response_record(r, 0.0, q, 5, xf, F);
+  size_t ns = bd_response_sections(r);
+  double xs[128];
+  for (size_t s = 0; s < ns; s++) xs[s] = bd_response_section_x(r, s);
+  bd_influence *ilw = NULL, *ilm = NULL;
+  bd_error err;
+  bd_error_init(&err);
+  if (bd_influence_alloc(b, BD_RESP_DEFLECTION, xs, ns, 40, &ilw, &err) != BD_OK ||
+      bd_influence_alloc(b, BD_RESP_MOMENT, xs, ns, 40, &ilm, &err) != BD_OK) {
+    printf("FAIL: %s: influence: %s\n", name, err.message);
+    return;
+  }
+  double ew = 0, em = 0, wmax = 0, mmax = 0;
+  for (size_t s = 0; s < ns; s++) {
+    double w = 0, mo = 0;
+    for (size_t j = 0; j < 4; j++) { /* the 5th force is off the bridge */
+      w += F[j] * bd_influence_eval(ilw, s, xf[j]);
+      mo += F[j] * bd_influence_eval(ilm, s, xf[j]);
+    }
+    ew = fmax(ew, fabs(bd_response_current_deflection(r, s) - w));
+    em = fmax(em, fabs(bd_response_current_moment(r, s) - mo));
+    wmax = fmax(wmax, fabs(w));
+    mmax = fmax(mmax, fabs(mo));
+  }
+  bd_test_abs(ew / wmax, 0.0, 1e-9, "%s: static deflection = sum F IL at all sections", name);
+  bd_test_abs(em / mmax, 0.0, 1e-9, "%s: static moment = sum F IL at all sections", name);
+  bd_influence_free(ilw);
+  bd_influence_free(ilm);
+  bd_response_free(r);
+  bd_modes_free(m);
+}
+
+static void test_static_paths(void) {
+  const double spans3[] = {15.0, 20.0, 15.0};
+  bd_bridge b3 = bd_bridge_continuous(3, spans3, EI20, M20, 0.02);
+  check_static_vs_il("3 unequal spans", &b3);
+  bd_bridge bv = bd_bridge_simple(L20, EI20, M20, 0.02); /* two EI: IL path */
+  bv.n_segments = 2;
+  bv.segment[0].length = 8.0;
+  bv.segment[1] = bv.segment[0];
+  bv.segment[1].length = 12.0;
+  bv.segment[1].EI = 2.0 * EI20;
+  check_static_vs_il("simple span, two EI", &bv);
+  bd_bridge bp = bd_bridge_simple(L20, EI20, M20, 0.02); /* fixed-end moment */
+  bp.support[0] = BD_SUPPORT_FIXED;
+  check_static_vs_il("propped cantilever (fixed-pinned)", &bp);
+  bd_bridge bc = bd_bridge_simple(L20, EI20, M20, 0.02); /* free end deflects */
+  bc.support[0] = BD_SUPPORT_FIXED;
+  bc.support[1] = BD_SUPPORT_FREE;
+  check_static_vs_il("cantilever (fixed-free)", &bc);
+  /* cantilever: the free end has no reaction (0), the fixed end carries all */
+  bd_modes *m = make_modes(&bc, 3, BD_MODES_FE);
+  bd_response *r = make_response(m, 10, NULL, 0);
+  double P = 1e5, xp = 15.0, q[MAXM];
+  quasi_static_q(m, 1, &xp, &P, q);
+  bd_response_record(r, 0.0, q, 1, &xp, &P);
+  bd_test_rel(bd_response_current_reaction(r, 0), P, 1e-9, "cantilever: fixed-end reaction P");
+  bd_test_abs(bd_response_current_reaction(r, 1), 0.0, 0.0, "cantilever: free end reaction 0");
+  bd_test_rel(bd_response_current_moment(r, 0), -P * xp, 1e-9, "cantilever: root moment -P a");
+  bd_test_rel(bd_response_current_deflection(r, bd_response_sections(r) - 1),
+              P * xp * xp * (3.0 * L20 - xp) / (6.0 * EI20), 1e-9,
+              "cantilever: tip deflection P a^2 (3L - a)/(6 EI)");
+  bd_response_free(r);
+  bd_modes_free(m);
+}
+
 /* ---- crawl, 1 mode: corrected vs pure modal moment ------------------------ */
 
 typedef struct {
@@ -435,6 +518,24 @@ static void test_daf_single_force(void) {
   bd_test_abs(d.static_min_moment, 0.0, 0.0, "simple span: no hogging");
   bd_test(d.fdaf_moment >= d.daf_moment && d.fdaf_deflection >= d.daf_deflection,
           "FDAF >= DAF");
+  /* The static extremes are cached per vehicle: a different vehicle must not
+   * get the cached ones (linearity: twice the load, twice the static max, to
+   * rounding), and the first vehicle again gets its own back. */
+  double P2 = 2.0 * P;
+  bd_daf d2, d1;
+  bd_error_init(&err);
+  bd_test_int(bd_response_daf(r, &P2, &off, 1, &d2, &err), BD_OK, "daf with a second vehicle");
+  bd_test_rel(d2.static_max_moment, 2.0 * d.static_max_moment, 1e-14,
+              "second vehicle: its own static max (2x), not the cached one");
+  bd_test_rel(d2.daf_moment, 0.5 * d.daf_moment, 1e-14, "second vehicle: DAF against its static");
+  bd_error_init(&err);
+  bd_test_int(bd_response_daf(r, &P, &off, 1, &d1, &err), BD_OK, "daf with the first vehicle again");
+  bd_test_rel(d1.static_max_moment, d.static_max_moment, 1e-15, "first vehicle again: same static");
+  const double off_b = 1.0; /* same load, other offset: also a new key */
+  bd_error_init(&err);
+  bd_test_int(bd_response_daf(r, &P, &off_b, 1, &d1, &err), BD_OK, "daf, same load other offset");
+  bd_test_rel(d1.static_max_moment, d.static_max_moment, 1e-12,
+              "one force: the offset shifts the passage only (same static max)");
   /* reset forgets */
   bd_response_reset(r);
   bd_error_init(&err);
@@ -471,6 +572,7 @@ int main(void) {
   test_grid();
   test_modal_reactions();
   test_exact_static();
+  test_static_paths();
   test_correction_crawl();
   test_convergence_modes();
   test_daf_single_force();

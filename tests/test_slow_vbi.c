@@ -110,6 +110,11 @@ static void gupta_run(const gupta_t *g, const bd_road *road, const bd_vehicle *v
   bd_vehicle_static_loads(veh, "hs20", P, NULL, &err);
   bd_extreme em = bd_influence_extreme(g->ilm, 0, P, off, 2, 0.0);
   bd_extreme ew = bd_influence_extreme(g->ilw, 0, P, off, 2, 0.0);
+  if (getenv("BD_VBI_VERBOSE"))
+    printf("    v %.3f: %zu contact losses, %zu slip changes, %zu cuts, dt %.3g s, max axle "
+           "force ratios %.3f %.3f\n",
+           v, res.n_contact_loss, res.n_slip_changes, res.event_cuts, res.dt, res.force_ratio[0],
+           res.force_ratio[1]);
   *imp_m = M.mmax / em.max;
   *imp_w = M.wmax / ew.max;
 }

@@ -633,6 +633,107 @@ static void test_direction_and_errors(void) {
   free_bridge(&b);
 }
 
+
+/* ---- platoon, two-axle S/L, braking kinematics ---------------------- */
+
+typedef struct {
+  double x_end, f_front_at, t_probe, v_end;
+} brake_t;
+
+static void brake_fn(void *ctx, const bd_vbi_state *s) {
+  brake_t *B = ctx;
+  B->x_end = s->x_contact[0];
+  B->v_end = s->speed[0];
+  if (s->t <= B->t_probe) B->f_front_at = s->force[0];
+}
+
+static void test_platoon_and_braking(void) {
+  /* two constant-force vehicles 10 m apart = bd_moving_force_run with the
+   * same two forces (the platoon's static reference and superposition):
+   * Newmark vs exact modal solution, 0.3% */
+  bridge_t b = make_bridge(20.0, 5000.0, 4.0, 0.02, 3);
+  bd_error err;
+  bd_error_init(&err);
+  double F1 = 100e3, F2 = 60e3, o = 0.0;
+  bd_vehicle a, c;
+  bd_vehicle_forces(&F1, &o, 1, &a, &err);
+  bd_vehicle_forces(&F2, &o, 1, &c, &err);
+  bd_vbi_vehicle v[2] = {bd_vbi_vehicle_default(&a), bd_vbi_vehicle_default(&c)};
+  v[0].speed = v[1].speed = 25.0;
+  v[0].start_x = 0.0;
+  v[1].headway = 10.0; /* start_x NaN: 10 m behind vehicle 0 */
+  bd_vbi_params p = bd_vbi_params_default();
+  p.steps_per_crossing = 2000;
+  bd_vbi_result res;
+  if (run(&b, NULL, v, 2, &p, NULL, NULL, &res)) {
+    double F[2] = {F1, F2}, off[2] = {0.0, 10.0};
+    bd_mf_params mp = bd_mf_params_default();
+    bd_mf_result mr;
+    if (bd_moving_force_run(b.m, b.r, F, off, 2, 25.0, &mp, NULL, NULL, &mr, &err) == BD_OK)
+      bd_test_rel(res.daf.daf_moment, mr.daf.daf_moment, 3e-3,
+                  "two vehicles with headway = two moving forces (DAF moment)");
+  }
+  free_bridge(&b);
+  /* seed 001 Fig. 13 (one mode, undamped, kappa 0.3, I^ = 0.5, a1 = 0.5):
+   * the two-axle envelope over phi falls below the single mass of the same
+   * mass as S/L grows; S/L = 0.05 stays close to it (within 5%) */
+  b = make_bridge(20.0, 5000.0, 4.0, 0.0, 1);
+  double SL[3] = {0.0, 0.05, 0.30}, envl[2][3];
+  double alph[2] = {0.15, 0.3};
+  for (int ia = 0; ia < 2; ia++)
+    for (int k = 0; k < 3; k++) {
+      envl[ia][k] = 0.0;
+      for (int ip = 0; ip <= 18; ip++) {
+        double phi = 0.2 + 0.1 * ip;
+        bd_vehicle vv;
+        if (k == 0) bd_vehicle_sprung_mass(0.3 * 1e5, phi * 4.0, 0.0, &vv, &err);
+        else bd_vehicle_two_axle(0.3 * 1e5, phi * 4.0, 0.0, SL[k] * 20.0, 0.5, 0.5, &vv, &err);
+        bd_vbi_vehicle w = bd_vbi_vehicle_default(&vv);
+        w.speed = 2.0 * 20.0 * 4.0 * alph[ia];
+        if (run(&b, NULL, &w, 1, &p, NULL, NULL, &res) && res.daf.daf_deflection > envl[ia][k])
+          envl[ia][k] = res.daf.daf_deflection;
+      }
+      printf("  alpha %.2f S/L %.2f: envelope DAF %.4f\n", alph[ia], SL[k], envl[ia][k]);
+    }
+  for (int ia = 0; ia < 2; ia++) {
+    bd_test(envl[ia][2] < envl[ia][1] && envl[ia][2] < envl[ia][0],
+            "seed 001 Fig. 13: two-axle DAF drops at S/L 0.3 (alpha %.2f)", alph[ia]);
+    bd_test_rel(envl[ia][1], envl[ia][0], 0.05,
+                "seed 001: S/L = 0.05 gives about the single-mass DAF (alpha %.2f)", alph[ia]);
+  }
+  free_bridge(&b);
+
+  /* braking on rigid ground: stopping distance v^2 / (2 r g) + v t_r / 2
+   * (linear rise over t_r, exact for the kinematics; the 0.015 m/s stop
+   * threshold shortens it by < 2e-5 m): 1e-3 relative */
+  bd_vehicle two;
+  bd_vehicle_two_axle(20000.0, 2.0, 0.3, 4.0, 0.5, 0.5, &two, &err);
+  two.body[0].h_cg = 1.5;
+  bd_vbi_vehicle w = bd_vbi_vehicle_default(&two);
+  w.speed = 20.0;
+  w.start_x = -100.0;
+  w.braking = 1;
+  w.brake_x = -100.0;
+  w.brake_ratio = 0.6;
+  w.brake_rise_time = 0.5;
+  bd_vbi_params q = bd_vbi_params_default();
+  q.dt = 1e-3;
+  q.free_vibration_time = 0.0;
+  brake_t B = {0, 0, 3.0, 0};
+  if (run(NULL, NULL, &w, 1, &q, brake_fn, &B, &res)) {
+    double dec = 0.6 * BD_VEHICLE_GRAVITY, tr = 0.5;
+    double v1 = 20.0 - 0.5 * dec * tr;
+    double dist = (20.0 * tr - dec * tr * tr / 6.0) + v1 * v1 / (2.0 * dec);
+    bd_test(res.stopped, "braking vehicle stopped");
+    bd_test_rel(B.x_end + 100.0, dist, 1e-3, "braking: stopping distance");
+    /* axle-load transfer in steady braking: front + m a h / S (30% damping
+     * settles the pitch by t = 3 s): 1% */
+    double P = 0.5 * 20000.0 * BD_VEHICLE_GRAVITY;
+    bd_test_rel(B.f_front_at, P + 20000.0 * dec * 1.5 / 4.0, 0.01,
+                "braking: front axle load = static + m a h / S");
+  }
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   test_moving_force_limit();
@@ -643,6 +744,7 @@ int main(void) {
   test_friction_loop();
   test_direction_and_errors();
   test_convergence();
+  test_platoon_and_braking();
   test_trends();
   return bd_test_summary();
 }

@@ -156,6 +156,36 @@ static void test_forces(void) {
   bd_test_int(bd_vehicle_check(&s, "v", &err), BD_ERR_INPUT, "point mass off its axle refused");
 }
 
+
+/* The library files mirror the data used by the C tests (test_vbi.c,
+ * test_slow_vbi.c, bench_vbi.c build the same vehicles by hand): a text
+ * check that the numbers agree (the io layer parses them). */
+static void test_library_files(void) {
+  struct {
+    const char *file, *needle[6];
+  } cases[] = {
+      {"hs20-44-gupta1980.json",
+       {"\"29030 kg\"", "\"52200 kg m^2\"", "\"3.939e6 N/m\"", "\"21350 N\"", "\"7.003e6 N/m\"",
+        "\"4.267 m\""}},
+      {"truck5-40t.json",
+       {"\"0.72 m\"", "\"3.1 m\"", "\"12.5 m\"", "\"3500 kN/m\"", "\"750 kN/m\"", "\"29900 kg\""}},
+      {"truck5-44t.json", {"\"33900 kg\"", "\"12.5 m\"", "44 t", "\"fifth wheel\"", "notes", "source"}},
+      {"h20-s16-axle-hrb1959.json", {"10886", "3628", "N/m", "7 cps", "notes", "source"}},
+  };
+  for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+    char path[512], buf[16384];
+    snprintf(path, sizeof path, "%s/rules/vehicles/%s", BD_SOURCE_DIR, cases[k].file);
+    FILE *f = fopen(path, "r");
+    size_t n = f ? fread(buf, 1, sizeof buf - 1, f) : 0;
+    if (f) fclose(f);
+    buf[n] = '\0';
+    bd_test(n > 0, "library file %s readable", cases[k].file);
+    for (size_t i = 0; i < 6; i++)
+      bd_test(strstr(buf, cases[k].needle[i]) != NULL, "%s holds %s", cases[k].file,
+              cases[k].needle[i]);
+  }
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   test_sprung_mass();
@@ -163,5 +193,6 @@ int main(void) {
   test_given_loads();
   test_truck();
   test_forces();
+  test_library_files();
   return bd_test_summary();
 }

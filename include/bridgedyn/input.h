@@ -15,11 +15,13 @@
  * expected form.  Unknown keys are errors, with a did-you-mean suggestion.
  * On error the contents of *out are unspecified.
  *
- * Not yet acted upon (accepted so that files written for later versions
- * still validate): "road" (checked for known keys, otherwise ignored: the
- * road is smooth), "description"/"comment" in any object.  Vehicle models
- * other than "forces" ("sprung_mass", "quarter_car", "two_axle", "library")
- * and "vehicles" (several vehicles) are refused as not supported yet.
+ * Vehicles: "vehicle" (one) or "vehicles" (1..BD_MAX_VEHICLES), each of a
+ * model "forces", "sprung_mass", "quarter_car", "two_axle", "library"
+ * (DIR/vehicles/<id>.json, DIR = bd_input_options.rules_dir or
+ * bd_rules_default_dir()) or "general" (vehicle_io.h layout inline).  "road"
+ * fills bd_model.road; its "measured" CSV file is read relative to the
+ * directory of the input file (of `name` for bd_input_parse).
+ * "description"/"comment" in any object are ignored.
  */
 #ifndef BRIDGEDYN_INPUT_H
 #define BRIDGEDYN_INPUT_H
@@ -39,6 +41,20 @@ bd_status bd_input_load(const char *path, bd_model *out, bd_error *err);
  * out->source_file (may be NULL); sha256 is of the text's bytes. */
 bd_status bd_input_parse(const char *text, const char *name, bd_model *out,
                          bd_error *err);
+
+/* Options of the _opts variants (bd_input_options_default: all NULL). */
+typedef struct {
+  const char *rules_dir; /* root of the vehicle library DIR/vehicles/<id>.json;
+                            NULL = bd_rules_default_dir() (rules.h) */
+} bd_input_options;
+
+bd_input_options bd_input_options_default(void);
+
+/* bd_input_load / bd_input_parse with options (opt may be NULL). */
+bd_status bd_input_load_opts(const char *path, const bd_input_options *opt, bd_model *out,
+                             bd_error *err);
+bd_status bd_input_parse_opts(const char *text, const char *name, const bd_input_options *opt,
+                              bd_model *out, bd_error *err);
 
 /* SHA-256 of n bytes as 64 lower-case hex digits + NUL into hex[65].
  * Ref: FIPS 180-4 (same algorithm as FIPS 180-2). */

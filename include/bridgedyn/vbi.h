@@ -52,8 +52,31 @@
  * free_vibration_time.  modes == NULL: rigid ground (no bridge; the run ends
  * when the last axle passes x = 0 plus the free window; resp must be NULL).
  *
+ * Constraints that start to act (a slider locks, a rigid tyre lands) get
+ * their rates projected (a massless DOF takes the whole correction, else a
+ * mass-weighted, momentum-conserving plastic impact), so that the
+ * trapezoidal rule carries no velocity mismatch.
+ *
+ * Limitations (stated, not hidden): massless DOFs (massless axles, or a
+ * body's massless pitch) are integrated by the same trapezoidal rule; with
+ * a viscous damper on such a DOF (first-order behaviour) a kink in the
+ * input leaves an undamped (-1)^n ripple in its velocity: give such axles a
+ * small mass.  Horizontal dynamics: only the braking law above.  The lane
+ * index does not move the load across the deck (planar beam).  All vehicles
+ * of one crossing travel the same way (the static reference is their
+ * platoon at the start positions).
+ *
+ * Time step (bd_vbi_params, defaults documented there): the smallest of
+ * crossing time / steps_per_crossing, bridge_mode_fraction x the period of
+ * the highest mode kept, vehicle_mode_fraction x the period of
+ * bd_vehicle_max_omega, road_resolution / speed (with a road); before the
+ * bridge is loaded only the vehicle and road terms apply (the approach is
+ * integrated with that larger step, and the last approach step is cut to
+ * land on the bridge entry).
+ *
  * Ownership: bd_vbi_run allocates its workspace once per call and frees it;
- * no allocation inside the time loop.  Thread-safe for distinct resp.
+ * no allocation inside the time loop.  Thread-safe for distinct resp (one
+ * bd_modes and one bd_road may be shared, read-only).
  */
 #ifndef BRIDGEDYN_VBI_H
 #define BRIDGEDYN_VBI_H
@@ -74,7 +97,13 @@ typedef struct {
   bd_vehicle vehicle;
   size_t lane;           /* lane index (recorded; the planar beam model puts
                             every lane on the bridge axis) */
-  double start_x;        /* front axle position at t = 0 [m]; NaN = default */
+  double start_x;        /* front axle position at t = 0 [m]; NaN = default:
+                            -approach_length with a road, 0 on a flat road
+                            (direction -1: L + approach_length, L); for
+                            vehicle k > 0 with headway > 0: headway behind
+                            vehicle k-1's front axle */
+  double headway;        /* [m] front axle to front axle (used when start_x
+                            is NaN, k > 0; default 0) */
   double speed;          /* initial speed [m/s] > 0 */
   int direction;         /* +1: increasing x (default), -1: decreasing x */
   double initial_bounce; /* A_v [-] of the first body (0 = none) */
@@ -92,11 +121,11 @@ typedef struct {
   double dt;                  /* time step [s]; 0 = the rule below */
   size_t steps_per_crossing;  /* dt <= bridge crossing time / this (default 500) */
   double bridge_mode_fraction;/* dt <= this * period of the highest mode kept
-                                 (default 0.05) */
+                                 (default 0.1, seed 003's h/T_min) */
   double vehicle_mode_fraction;/* dt <= this * period of the highest vehicle
                                   mode, bd_vehicle_max_omega (default 0.05) */
-  double road_resolution;     /* dt <= this / speed [m], resolve road features
-                                 (default 0 = off) */
+  double road_resolution;     /* dt <= this / speed [m] when a road is given,
+                                 to resolve its features (default 0.1; 0 = off) */
   double approach_length;     /* default start distance with a road [m] (100) */
   double free_vibration_time; /* recorded after the last axle leaves [s] (0) */
   double stop_speed;          /* braking stops the vehicle below this [m/s]
@@ -171,7 +200,9 @@ typedef struct {
 size_t bd_vbi_dof_body(const bd_vehicle *v, size_t b);
 size_t bd_vbi_dof_axle(const bd_vehicle *v, size_t j);
 
-/* Time step of the rule (params.dt if > 0) [s]. modes may be NULL. */
+/* Time step of the rule on the bridge (params.dt if > 0) [s], without the
+ * road_resolution term (which bd_vbi_run adds when it has a road); modes
+ * may be NULL (rigid ground). */
 double bd_vbi_time_step(const bd_modes *m, const bd_vbi_vehicle *veh, size_t n_veh,
                         const bd_vbi_params *p);
 

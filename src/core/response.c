@@ -5,8 +5,11 @@
  * there for strain; here for any response R):
  *   R(x,t) = R_static(x; forces at t) + sum_i R_i(x) (q_i(t) - q_i^s(t)),
  *   q_i^s  = sum_j F_j phi_i(x_j) / w_i^2,
- * R_static from exact influence lines (influence.h), R_i the modal response of
- * mode i per unit modal coordinate:
+ * R_static is exact: reactions from the influence lines (influence.h),
+ * moments by statics from those reactions (static_moments), deflections by
+ * integrating M/EI in closed form when EI is uniform (static_deflections),
+ * else from the influence lines;
+ * R_i is the modal response of mode i per unit modal coordinate:
  *   deflection  R_i = phi_i(x),
  *   moment      R_i = -EI phi_i''(x)  (bd_modes_moment),
  *   reaction    r_ik = w_i^2 * integral m(a) phi_i(a) RIL_k(a) da.
@@ -35,9 +38,10 @@
 
 #include "bridgedyn/bridge.h"
 
-/* Gauss-Legendre points per grid interval for the modal reactions: the
- * integrand is smooth on each interval (sine modes or cubic FE shapes times a
- * cubic influence line) and 10 points integrate polynomials of degree 19. */
+/* Gauss-Legendre points per grid interval for the modal reactions: 10 points
+ * integrate polynomials of degree 19 exactly; the integrand (sine mode or
+ * piecewise-cubic FE shape, times a cubic influence line) is smooth or has
+ * only curvature jumps inside an interval. */
 #define BD_RESPONSE_GAUSS_POINTS 10
 /* Two sections closer than this fraction of the bridge length are one. */
 #define BD_RESPONSE_MERGE_REL 1e-9
@@ -62,6 +66,11 @@ struct bd_response {
   const bd_bridge *b;
   size_t nm, ns, nsup;
   double length;   /* [m] */
+  double x_sup[BD_MAX_SPANS + 1]; /* support positions [m] */
+  size_t n_rs;     /* restrained (not free) supports, with a reaction */
+  size_t rs_idx[BD_MAX_SPANS + 1]; /* their support indices */
+  int uniform_ei;  /* one EI over the whole beam: deflections by statics */
+  double EI0;      /* that EI [N m^2] */
   double *x;       /* ns section positions [m], ascending */
   bd_influence *il_w, *il_m, *il_r;
   double *phi_s;   /* ns x nm modal deflections [kg^-1/2] */
@@ -165,10 +174,10 @@ static bd_status modal_reactions(bd_response *r, bd_error *err) {
         }
         double mass = bd_bridge_segment_at(r->b, xp)->mass;
         bd_modes_eval(r->m, xp, r->phi_buf, NULL, NULL);
-        for (size_t k = 0; k < r->nsup; k++) {
+        for (size_t k = 0; k < r->n_rs; k++) {
           double ril = bd_influence_eval(r->il_r, k, xp);
-          for (size_t i = 0; i < r->nm; i++)
-            r->reac_s[k * r->nm + i] += wp * mass * r->phi_buf[i] * ril;
+          double *rk = r->reac_s + r->rs_idx[k] * r->nm;
+          for (size_t i = 0; i < r->nm; i++) rk[i] += wp * mass * r->phi_buf[i] * ril;
         }
       }
       a = bnd;
@@ -247,6 +256,10 @@ bd_status bd_response_alloc(const bd_modes *m, const bd_response_params *p,
   r->nm = bd_modes_count(m);
   r->nsup = r->b->n_spans + 1;
   r->length = bd_bridge_length(r->b);
+  r->EI0 = r->b->segment[0].EI;
+  r->uniform_ei = 1;
+  for (size_t g = 1; g < r->b->n_segments; g++)
+    if (r->b->segment[g].EI != r->EI0) r->uniform_ei = 0;
   size_t cap = r->b->n_spans * p->sections_per_span + 1 + n_extra;
   if (alloc_arrays(r, cap) != BD_OK) {
     bd_response_free(r);
@@ -267,12 +280,17 @@ bd_status bd_response_alloc(const bd_modes *m, const bd_response_params *p,
     }
     r->inv_w2[i] = 1.0 / (w * w);
   }
-  double sup[BD_MAX_SPANS + 1];
-  for (size_t k = 0; k < r->nsup; k++) sup[k] = (double)k;
+  double sup[BD_MAX_SPANS + 1]; /* reaction influence lines: restrained supports */
+  for (size_t k = 0; k < r->nsup; k++) {
+    r->x_sup[k] = bd_bridge_support_x(r->b, k);
+    if (r->b->support[k] == BD_SUPPORT_FREE) continue; /* no reaction: stays 0 */
+    sup[r->n_rs] = (double)k;
+    r->rs_idx[r->n_rs++] = k;
+  }
   size_t eps = p->elements_per_span;
   if ((st = bd_influence_alloc(r->b, BD_RESP_DEFLECTION, r->x, r->ns, eps, &r->il_w, err)) ||
       (st = bd_influence_alloc(r->b, BD_RESP_MOMENT, r->x, r->ns, eps, &r->il_m, err)) ||
-      (st = bd_influence_alloc(r->b, BD_RESP_REACTION, sup, r->nsup, eps, &r->il_r, err))) {
+      (st = bd_influence_alloc(r->b, BD_RESP_REACTION, sup, r->n_rs, eps, &r->il_r, err))) {
     bd_response_free(r);
     return st;
   }
@@ -339,26 +357,77 @@ static double dot(const double *a, const double *b, size_t n) {
   return s;
 }
 
+/* Exact static moments at all sections by statics, from the exact reactions
+ * (influence lines) and the moment at x = 0+: the free body [0, x] gives
+ *   M(x) = M(0+) + sum_{x_k < x} R_k (x - x_k) - sum_{x_j < x} F_j (x - x_j)
+ * (forces on the bridge only).  Same result as the moment influence lines at
+ * every section, with nsup + 1 influence evaluations per force instead of ns
+ * (those evaluations are the hot spot of a crossing). */
+static void static_moments(bd_response *r, double m0, size_t n_forces, const double *x_force,
+                           const double *force) {
+  for (size_t s = 0; s < r->ns; s++) {
+    double x = r->x[s], mx = m0;
+    for (size_t k = 0; k < r->nsup && r->x_sup[k] < x; k++)
+      mx += r->cur_r[k] * (x - r->x_sup[k]);
+    for (size_t j = 0; j < n_forces; j++) {
+      double xj = x_force[j];
+      if (xj >= 0.0 && xj < x && force[j] != 0.0) mx -= force[j] * (x - xj);
+    }
+    r->cur_m[s] = mx;
+  }
+}
+
+/* Exact static deflections at all sections for a uniform EI: w'' = -M/EI
+ * with M from static_moments' free-body formula integrates in closed form,
+ *   w(x) = w(0) + theta0 x + P(x),
+ *   P(x) = -[M(0+) x^2/2 + sum_k R_k <x - x_k>^3/6 - sum_j F_j <x - x_j>^3/6]/EI,
+ * (<d> = max(d, 0)); theta0 from the exact end deflection w(L) (influence
+ * line): theta0 = (w(L) - w(0) - P(L))/L.  P(L) is a few times w_max, so the
+ * subtraction costs about one digit. */
+static double ramp3(double d) { return d > 0.0 ? d * d * d / 6.0 : 0.0; }
+
+static void static_deflections(bd_response *r, double m0, double w0, double wl,
+                               size_t n_forces, const double *x_force, const double *force) {
+  for (size_t s = 0; s < r->ns; s++) {
+    double x = r->x[s], p = 0.5 * m0 * x * x;
+    for (size_t k = 0; k < r->nsup && r->x_sup[k] < x; k++)
+      p += r->cur_r[k] * ramp3(x - r->x_sup[k]);
+    for (size_t j = 0; j < n_forces; j++) {
+      double xj = x_force[j];
+      if (xj >= 0.0 && xj < x && force[j] != 0.0) p -= force[j] * ramp3(x - xj);
+    }
+    r->cur_w[s] = -p / r->EI0;
+  }
+  double theta0 = (wl - w0 - r->cur_w[r->ns - 1]) / r->length;
+  for (size_t s = 0; s < r->ns; s++) r->cur_w[s] += w0 + theta0 * r->x[s];
+}
+
 void bd_response_record(bd_response *r, double t, const double *q, size_t n_forces,
                         const double *x_force, const double *force) {
   if (!r || !q) return;
   size_t nm = r->nm;
   memcpy(r->dq, q, nm * sizeof *q);
   memset(r->cur_w, 0, r->ns * sizeof *r->cur_w);
-  memset(r->cur_m, 0, r->ns * sizeof *r->cur_m);
   memset(r->cur_r, 0, r->nsup * sizeof *r->cur_r);
+  double m0 = 0.0; /* static moment at x = 0+ (nonzero at a fixed end) */
+  double w0 = 0.0, wl = 0.0; /* static deflections at both ends (free ends) */
   for (size_t j = 0; j < n_forces; j++) {
     double xj = x_force[j], fj = force[j];
     if (!(xj >= 0.0 && xj <= r->length) || fj == 0.0) continue; /* off the bridge */
     bd_modes_eval(r->m, xj, r->phi_buf, NULL, NULL);
     for (size_t i = 0; i < nm; i++) r->dq[i] -= fj * r->phi_buf[i] * r->inv_w2[i];
-    for (size_t s = 0; s < r->ns; s++) {
-      r->cur_w[s] += fj * bd_influence_eval(r->il_w, s, xj);
-      r->cur_m[s] += fj * bd_influence_eval(r->il_m, s, xj);
+    if (r->uniform_ei) { /* deflections by integration below: two ends only */
+      w0 += fj * bd_influence_eval(r->il_w, 0, xj);
+      wl += fj * bd_influence_eval(r->il_w, r->ns - 1, xj);
+    } else {
+      for (size_t s = 0; s < r->ns; s++) r->cur_w[s] += fj * bd_influence_eval(r->il_w, s, xj);
     }
-    for (size_t k = 0; k < r->nsup; k++)
-      r->cur_r[k] += fj * bd_influence_eval(r->il_r, k, xj);
+    for (size_t k = 0; k < r->n_rs; k++)
+      r->cur_r[r->rs_idx[k]] += fj * bd_influence_eval(r->il_r, k, xj);
+    m0 += fj * bd_influence_eval(r->il_m, 0, xj);
   }
+  static_moments(r, m0, n_forces, x_force, force);
+  if (r->uniform_ei) static_deflections(r, m0, w0, wl, n_forces, x_force, force);
   for (size_t s = 0; s < r->ns; s++) {
     r->cur_w[s] += dot(r->phi_s + s * nm, r->dq, nm);
     r->cur_m[s] += dot(r->mom_s + s * nm, r->dq, nm);
@@ -448,7 +517,9 @@ static void static_extremes(const bd_response *rc, const double *force,
   }
   sc[0] = scan_static(r->il_w, r->ns, force, offset, n);
   sc[1] = scan_static(r->il_m, r->ns, force, offset, n);
-  sc[2] = scan_static(r->il_r, r->nsup, force, offset, n);
+  sc[2] = scan_static(r->il_r, r->n_rs, force, offset, n);
+  sc[2].s_max = r->rs_idx[sc[2].s_max]; /* support index */
+  sc[2].s_min = r->rs_idx[sc[2].s_min];
   r->veh_valid = 0;
   if (r->veh_n != n) {
     free(r->veh);

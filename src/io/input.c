@@ -9,18 +9,30 @@
  * carries the JSON path, the value as written and the expected form.
  *
  * Extension points: a vehicle model is one entry of vehicle_models (name,
- * key table, parse function; entries with a NULL parser are known names that
- * are refused as "not supported yet"), a section form one entry of
- * section_forms.
+ * kind, key table, parse function), a road feature one entry of
+ * feature_types, a section form one entry of section_forms.  The general
+ * vehicle layout (library files and "model": "general") is vehicle_io.c's.
+ *
+ * Vehicles and road (Ref: [HumarKashif1993] eq. (5), (6), (9), (14);
+ * [GuptaTraillNash1980] ramp and braking; [HRB1959] plank; [ISO8608]
+ * classes): each vehicle entry gets a bd_vehicle (also the constant-force
+ * model, via bd_vehicle_forces) checked with bd_vehicle_check at its JSON
+ * path; bd_model.vehicle holds the first vehicle's static axle loads
+ * (bd_vehicle_static_loads) so that static extremes work for any model.
+ * A weight given where a vehicle mass is expected ("120 kip") is divided by
+ * standard gravity g = 9.80665 m/s^2.  The measured-profile CSV is read here
+ * (header "x_m,r_m" or "x_m,r_mm", then "x,r" per line; errors file:line).
  *
  * SHA-256 is implemented here (FIPS 180-4) because none of the project's
  * libraries (GSL, cJSON, UDUNITS-2, libharu) provides a hash, and a crypto
  * library would be a new dependency for 80 lines of code.
  * Ref: FIPS PUB 180-4, Secure Hash Standard, sections 4.2.2, 5.3.3, 6.2.
  */
+#define _POSIX_C_SOURCE 200809L /* opendir: listing the vehicle library */
 #include "bridgedyn/input.h"
 
 #include <ctype.h>
+#include <dirent.h>
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -33,8 +45,12 @@
 
 #include "bridgedyn/bridge.h"
 #include "bridgedyn/modes.h"
+#include "bridgedyn/road.h"
+#include "bridgedyn/rules.h"
 #include "bridgedyn/section.h"
 #include "bridgedyn/units.h"
+#include "bridgedyn/vehicle.h"
+#include "vehicle_io_impl.h"
 
 #define BD_INPUT_MAX_BYTES (16L * 1024 * 1024)
 #define BD_STANDARD_GRAVITY 9.80665 /* [m/s^2], CGPM 1901; kgf, lbf use it */
@@ -65,16 +81,41 @@ static const char *const keys_section_composite[] = {
 static const char *const keys_section_properties[] = {
     "type", "E", "I", "area", "density", "superimposed_dead_load", BD_NOTE_KEYS, NULL};
 static const char *const keys_lanes[] = {"count", "width", BD_NOTE_KEYS, NULL};
-static const char *const keys_vehicle_forces[] = {"model", "name", "axles", BD_NOTE_KEYS,
-                                                  NULL};
+/* Every vehicle model accepts the common keys (parse_vehicle_common). */
+#define BD_VEHICLE_KEYS                                                                    \
+  "model", "name", "lane", "start", "headway", "speed", "direction", "initial_bounce",     \
+      "braking", BD_NOTE_KEYS
+static const char *const keys_vehicle_forces[] = {BD_VEHICLE_KEYS, "axles", NULL};
+static const char *const keys_vehicle_sprung_mass[] = {BD_VEHICLE_KEYS, "mass", "frequency",
+                                                       "damping_ratio", NULL};
+static const char *const keys_vehicle_quarter_car[] = {
+    BD_VEHICLE_KEYS,      "sprung_mass",    "unsprung_mass", "suspension_stiffness",
+    "suspension_damping", "tyre_stiffness", "tyre_damping",  NULL};
+static const char *const keys_vehicle_two_axle[] = {
+    BD_VEHICLE_KEYS, "mass", "frequency", "damping_ratio", "axle_spacing", "a1", "pitch_index",
+    NULL};
+static const char *const keys_vehicle_library[] = {BD_VEHICLE_KEYS, "id", NULL};
+static const char *const keys_vehicle_general[] = {BD_VEHICLE_KEYS, "bodies", "axles", "joints",
+                                                   NULL};
+static const char *const keys_braking[] = {"start", "ratio", "rise_time", BD_NOTE_KEYS, NULL};
 static const char *const keys_axle[] = {"load", "offset", BD_NOTE_KEYS, NULL};
 static const char *const keys_sweep[] = {"from", "to", "step", BD_NOTE_KEYS, NULL};
 static const char *const keys_analysis[] = {
     "modes", "elements_per_span", "method", "dt", "steps_per_crossing", "mode_fraction",
-    "free_vibration_time", "sections_per_span", "output_sections", BD_NOTE_KEYS, NULL};
-/* Accepted, not yet acted upon (a later version reads road profiles). */
-static const char *const keys_road[] = {"class", "profiles", "seed", "features",
-                                        BD_NOTE_KEYS, NULL};
+    "free_vibration_time", "sections_per_span", "output_sections", "vehicle_mode_fraction",
+    "convergence_check", "characteristic_k", "confidence", BD_NOTE_KEYS, NULL};
+static const char *const keys_road[] = {
+    "class",    "gd_n0", "waviness", "n_min", "n_max", "harmonics", "profiles",
+    "seed",     "tyre_patch", "approach", "exit", "dx", "features", "measured",
+    BD_NOTE_KEYS, NULL};
+static const char *const keys_feature_bump[] = {"type", "position", "height", "length",
+                                                BD_NOTE_KEYS, NULL};
+static const char *const keys_feature_ramp[] = {"type", "height", "position", BD_NOTE_KEYS,
+                                                NULL};
+static const char *const keys_feature_plank[] = {"type", "position", "wheel_radius",
+                                                 BD_NOTE_KEYS, NULL};
+static const char *const keys_feature_gap[] = {"type", "position", "depth", "width",
+                                               BD_NOTE_KEYS, NULL};
 
 static const struct {
   const char *object;
@@ -89,10 +130,25 @@ static const struct {
     {"section.properties", keys_section_properties},
     {"$.lanes", keys_lanes},
     {"vehicle.forces", keys_vehicle_forces},
+    {"vehicle.sprung_mass", keys_vehicle_sprung_mass},
+    {"vehicle.quarter_car", keys_vehicle_quarter_car},
+    {"vehicle.two_axle", keys_vehicle_two_axle},
+    {"vehicle.library", keys_vehicle_library},
+    {"vehicle.general", keys_vehicle_general},
+    {"vehicle.braking", keys_braking},
     {"$.vehicle.axles[]", keys_axle},
+    {"vehicle.general.bodies[]", bd_vio_keys_body},
+    {"vehicle.general.axles[]", bd_vio_keys_axle},
+    {"vehicle.general.axles[].suspension", bd_vio_keys_suspension},
+    {"vehicle.general.axles[].tyre", bd_vio_keys_tyre},
+    {"vehicle.general.joints[]", bd_vio_keys_joint},
     {"$.speeds (sweep)", keys_sweep},
     {"$.analysis", keys_analysis},
     {"$.road", keys_road},
+    {"road.feature.bump", keys_feature_bump},
+    {"road.feature.ramp", keys_feature_ramp},
+    {"road.feature.plank", keys_feature_plank},
+    {"road.feature.gap", keys_feature_gap},
 };
 #define BD_N_KEY_TABLES (sizeof key_tables / sizeof key_tables[0])
 
@@ -118,6 +174,9 @@ static const char *const units_names[] = {"SI", "US", NULL};
 typedef struct {
   const bd_units *units;
   bd_error *err;
+  const char *rules_dir; /* vehicle library root (rules/) */
+  const char *base_dir;  /* directory of the input file, for "measured" */
+  int vehicle_list;      /* 1: "vehicles" was given (paths $.vehicles[i]) */
 } bd_in;
 
 typedef char bd_path[BD_ERROR_WHERE_MAX];
@@ -691,7 +750,53 @@ static bd_status parse_bridge(bd_in *in, const cJSON *j, bd_model *m) {
 }
 
 /* ------------------------------------------------------------------------ */
-/* vehicle: one parse function per model                                     */
+/* vehicles: the common keys, then one parse function per model              */
+
+static const bd_range range_any = {-HUGE_VAL, HUGE_VAL, 0, 0};
+
+/* A mass, or a weight divided by standard gravity g = 9.80665 m/s^2 (a
+ * sprung weight of "120 kip" is a mass of 533.8 kN / g = 54431 kg), as the
+ * superimposed dead load above. */
+static bd_status mass_or_weight(bd_in *in, const cJSON *obj, const char *path,
+                                const char *key, int required, bd_range r, double *out) {
+  const cJSON *j = member(obj, key);
+  if (!j) return required ? missing(in, path, key, "a mass (kg, lb) or a weight (kN, kip)")
+                          : BD_OK;
+  bd_path p;
+  path_key(p, path, key);
+  if (cJSON_IsString(j) && !bd_units_is(in->units, j->valuestring, "kg") &&
+      bd_units_is(in->units, j->valuestring, "N")) {
+    double w = 0.0;
+    bd_range rw = {r.lo * BD_STANDARD_GRAVITY, r.hi, r.lo_open, r.hi_open};
+    bd_status st = quantity(in, j, p, "N", rw, &w);
+    if (st == BD_OK) *out = w / BD_STANDARD_GRAVITY;
+    return st;
+  }
+  if (cJSON_IsString(j) && !bd_units_is(in->units, j->valuestring, "kg")) {
+    /* neither: units.c's message, unless it is only the kind of unit */
+    bd_error why;
+    bd_error_init(&why);
+    double dummy = 0.0;
+    bd_units_to_si(in->units, j->valuestring, "kg", &dummy, p, &why);
+    if (strncmp(why.message, "unit '", 6) == 0) {
+      return input_error(in, p, "expected a mass (kg, t, lb) or a weight (N, kN, kip), got "
+                                "\"%.80s\"",
+                         j->valuestring);
+    }
+  }
+  return quantity(in, j, p, "kg", r, out);
+}
+
+static bd_status opt_bool(bd_in *in, const cJSON *obj, const char *path, const char *key,
+                          int *out) {
+  const cJSON *j = member(obj, key);
+  if (!j) return BD_OK;
+  bd_path p;
+  path_key(p, path, key);
+  if (!cJSON_IsBool(j)) return type_error(in, p, "true or false", j);
+  *out = cJSON_IsTrue(j) ? 1 : 0;
+  return BD_OK;
+}
 
 /* Axle i; the offset of the first axle defaults to 0 (it is usually the
  * front axle), every other axle must give its offset. */
@@ -707,59 +812,425 @@ static bd_status parse_axle(bd_in *in, const cJSON *j, const char *path, size_t 
   return st;
 }
 
+/* Constant axle forces.  The entry's bd_vehicle is the same forces
+ * (bd_vehicle_forces) when they fit BD_VEHICLE_MAX_AXLES; a longer force
+ * train is only usable by the moving-force solver (checked in
+ * check_traffic). */
 static bd_status parse_vehicle_forces(bd_in *in, const cJSON *j, const char *path,
-                                      bd_model *m) {
-  bd_force_vehicle *v = &m->vehicle;
-  bd_status st = check_keys(in, j, path, keys_vehicle_forces);
-  if (st == BD_OK) st = opt_text(in, j, path, "name", v->name, sizeof v->name);
-  if (st != BD_OK) return st;
+                                      bd_vehicle_entry *e, bd_force_vehicle *fv) {
   const cJSON *axles = member(j, "axles");
   if (!axles) return missing(in, path, "axles", "a list of {\"load\", \"offset\"}");
   bd_path ap;
   path_key(ap, path, "axles");
   size_t n = 0;
-  st = array_of(in, axles, ap, "an array of axles", 1, BD_MAX_AXLES, &n);
+  bd_status st = array_of(in, axles, ap, "an array of axles", 1, BD_MAX_AXLES, &n);
   for (size_t i = 0; st == BD_OK && i < n; ++i) {
     bd_path p;
     path_index(p, ap, i);
-    st = parse_axle(in, cJSON_GetArrayItem(axles, (int)i), p, i, &v->load[i], &v->offset[i]);
+    st = parse_axle(in, cJSON_GetArrayItem(axles, (int)i), p, i, &fv->load[i], &fv->offset[i]);
   }
-  v->n_axles = n;
+  fv->n_axles = n;
+  if (st != BD_OK || n > BD_VEHICLE_MAX_AXLES) return st;
+  st = bd_vehicle_forces(fv->load, fv->offset, n, &e->vehicle, in->err);
+  if (st == BD_OK) st = bd_vehicle_check(&e->vehicle, path, in->err);
   return st;
 }
 
-typedef bd_status (*bd_vehicle_parser)(bd_in *, const cJSON *, const char *, bd_model *);
+/* Ref: [HumarKashif1993] eq. (6): one sprung mass on a massless axle. */
+static bd_status parse_vehicle_sprung_mass(bd_in *in, const cJSON *j, const char *path,
+                                           bd_vehicle_entry *e, bd_force_vehicle *fv) {
+  (void)fv;
+  double mass = 0.0, f = 0.0, zeta = 0.0;
+  bd_status st = mass_or_weight(in, j, path, "mass", 1, range_positive, &mass);
+  if (st == BD_OK) st = req_quantity(in, j, path, "frequency", "Hz", range_positive, &f);
+  if (st == BD_OK)
+    st = opt_quantity(in, j, path, "damping_ratio", "1", range_damping, &zeta);
+  if (st == BD_OK) st = bd_vehicle_sprung_mass(mass, f, zeta, &e->vehicle, in->err);
+  if (st == BD_OK) st = bd_vehicle_check(&e->vehicle, path, in->err);
+  return st;
+}
 
-/* Known vehicle models; NULL parser: planned, refused for now. */
+/* Ref: [HumarKashif1993] eq. (5): sprung and unsprung mass. */
+static bd_status parse_vehicle_quarter_car(bd_in *in, const cJSON *j, const char *path,
+                                           bd_vehicle_entry *e, bd_force_vehicle *fv) {
+  (void)fv;
+  double ms = 0.0, mu = 0.0, ks = 0.0, cs = 0.0, kt = 0.0, ct = 0.0;
+  bd_status st = mass_or_weight(in, j, path, "sprung_mass", 1, range_positive, &ms);
+  if (st == BD_OK) st = mass_or_weight(in, j, path, "unsprung_mass", 0, range_nonneg, &mu);
+  if (st == BD_OK)
+    st = req_quantity(in, j, path, "suspension_stiffness", "N/m", range_positive, &ks);
+  if (st == BD_OK)
+    st = opt_quantity(in, j, path, "suspension_damping", "N.s/m", range_nonneg, &cs);
+  if (st == BD_OK) st = opt_quantity(in, j, path, "tyre_stiffness", "N/m", range_nonneg, &kt);
+  if (st == BD_OK) st = opt_quantity(in, j, path, "tyre_damping", "N.s/m", range_nonneg, &ct);
+  if (st == BD_OK) st = bd_vehicle_quarter_car(ms, mu, ks, cs, kt, ct, &e->vehicle, in->err);
+  if (st == BD_OK) st = bd_vehicle_check(&e->vehicle, path, in->err);
+  return st;
+}
+
+/* Ref: [HumarKashif1993] eq. (14): rigid body with bounce and pitch. */
+static bd_status parse_vehicle_two_axle(bd_in *in, const cJSON *j, const char *path,
+                                        bd_vehicle_entry *e, bd_force_vehicle *fv) {
+  (void)fv;
+  double mass = 0.0, f = 0.0, zeta = 0.0, S = 0.0, a1 = 0.5, pitch = 0.0;
+  static const bd_range range_a1 = {0.0, 1.0, 1, 1};
+  bd_status st = mass_or_weight(in, j, path, "mass", 1, range_positive, &mass);
+  if (st == BD_OK) st = req_quantity(in, j, path, "frequency", "Hz", range_positive, &f);
+  if (st == BD_OK)
+    st = opt_quantity(in, j, path, "damping_ratio", "1", range_damping, &zeta);
+  if (st == BD_OK) st = req_quantity(in, j, path, "axle_spacing", "m", range_positive, &S);
+  if (st == BD_OK) st = opt_quantity(in, j, path, "a1", "1", range_a1, &a1);
+  if (st == BD_OK)
+    st = req_quantity(in, j, path, "pitch_index", "1", range_positive, &pitch);
+  if (st == BD_OK) st = bd_vehicle_two_axle(mass, f, zeta, S, a1, pitch, &e->vehicle, in->err);
+  if (st == BD_OK) st = bd_vehicle_check(&e->vehicle, path, in->err);
+  return st;
+}
+
+/* The general layout of vehicle.h written inline. */
+static bd_status parse_vehicle_general(bd_in *in, const cJSON *j, const char *path,
+                                       bd_vehicle_entry *e, bd_force_vehicle *fv) {
+  (void)fv;
+  bd_status st = bd_vio_parse_layout(j, path, in->units, &e->vehicle, in->err);
+  if (st == BD_OK) st = bd_vehicle_check(&e->vehicle, path, in->err);
+  return st;
+}
+
+/* A library id is a file name: letters, digits, '-', '_', '.', not leading '.'
+ * (no path separators, so it cannot leave the library directory). */
+static int library_id_ok(const char *id) {
+  if (!id[0] || id[0] == '.' || strlen(id) >= 64) return 0;
+  for (const char *c = id; *c; ++c) {
+    if (!isalnum((unsigned char)*c) && *c != '-' && *c != '_' && *c != '.') return 0;
+  }
+  return 1;
+}
+
+static int compare_names(const void *a, const void *b) {
+  return strcmp((const char *)a, (const char *)b);
+}
+
+/* "a, b, c": the ids of DIR/vehicles/ *.json, sorted. */
+static void library_ids(const char *dir, char *buf, size_t size) {
+  char names[64][64];
+  size_t n = 0;
+  char vdir[1100];
+  snprintf(vdir, sizeof vdir, "%s/vehicles", dir);
+  DIR *d = opendir(vdir);
+  buf[0] = '\0';
+  if (!d) {
+    snprintf(buf, size, "none: cannot open %.200s", vdir);
+    return;
+  }
+  for (struct dirent *de; (de = readdir(d)) && n < 64;) {
+    size_t len = strlen(de->d_name);
+    if (len > 5 && len < 64 + 5 && strcmp(de->d_name + len - 5, ".json") == 0) {
+      snprintf(names[n], sizeof names[n], "%.*s", (int)(len - 5), de->d_name);
+      ++n;
+    }
+  }
+  closedir(d);
+  qsort(names, n, sizeof names[0], compare_names);
+  size_t o = 0;
+  for (size_t i = 0; i < n && o + 1 < size; ++i) {
+    int w = snprintf(buf + o, size - o, "%s%s", i ? ", " : "", names[i]);
+    if (w < 0) break;
+    o += (size_t)w;
+  }
+  if (n == 0) snprintf(buf, size, "none in %.200s", vdir);
+}
+
+/* rules/vehicles/<id>.json; its errors name that file and its JSON path. */
+static bd_status parse_vehicle_library(bd_in *in, const cJSON *j, const char *path,
+                                       bd_vehicle_entry *e, bd_force_vehicle *fv) {
+  (void)fv;
+  bd_path p;
+  path_key(p, path, "id");
+  const cJSON *id = member(j, "id");
+  if (!id) return missing(in, path, "id", "the name of a file rules/vehicles/<id>.json");
+  if (!cJSON_IsString(id)) return type_error(in, p, "a string", id);
+  char avail[600];
+  if (!library_id_ok(id->valuestring)) {
+    library_ids(in->rules_dir, avail, sizeof avail);
+    return input_error(in, p,
+                       "\"%.80s\" is not a library vehicle id (letters, digits, '-', '_', "
+                       "'.'; available: %s)",
+                       id->valuestring, avail);
+  }
+  snprintf(e->library_id, sizeof e->library_id, "%s", id->valuestring);
+  char file[1200];
+  snprintf(file, sizeof file, "%s/vehicles/%s.json", in->rules_dir, id->valuestring);
+  FILE *f = fopen(file, "rb");
+  if (!f) {
+    library_ids(in->rules_dir, avail, sizeof avail);
+    return input_error(in, p, "unknown library vehicle \"%s\" (no file %s; available: %s)",
+                       id->valuestring, file, avail);
+  }
+  fclose(f);
+  char name[BD_TEXT_MAX] = "";
+  bd_status st = bd_vio_load_file(file, in->units, &e->vehicle, name, sizeof name, in->err);
+  if (st == BD_OK && !e->name[0]) snprintf(e->name, sizeof e->name, "%s", name);
+  return st;
+}
+
+typedef bd_status (*bd_vehicle_parser)(bd_in *, const cJSON *, const char *,
+                                       bd_vehicle_entry *, bd_force_vehicle *);
+
+/* The vehicle models, in bd_vehicle_model order. */
 static const struct {
   const char *model;
+  bd_vehicle_model kind;
+  const char *const *keys;
   bd_vehicle_parser parse;
 } vehicle_models[] = {
-    {"forces", parse_vehicle_forces},
-    {"sprung_mass", NULL},
-    {"quarter_car", NULL},
-    {"two_axle", NULL},
-    {"library", NULL},
+    {"forces", BD_VMODEL_FORCES, keys_vehicle_forces, parse_vehicle_forces},
+    {"sprung_mass", BD_VMODEL_SPRUNG_MASS, keys_vehicle_sprung_mass, parse_vehicle_sprung_mass},
+    {"quarter_car", BD_VMODEL_QUARTER_CAR, keys_vehicle_quarter_car, parse_vehicle_quarter_car},
+    {"two_axle", BD_VMODEL_TWO_AXLE, keys_vehicle_two_axle, parse_vehicle_two_axle},
+    {"library", BD_VMODEL_LIBRARY, keys_vehicle_library, parse_vehicle_library},
+    {"general", BD_VMODEL_GENERAL, keys_vehicle_general, parse_vehicle_general},
 };
-static const char *const vehicle_model_names[] = {"forces", "sprung_mass", "quarter_car",
-                                                  "two_axle", "library", NULL};
+static const char *const vehicle_model_names[] = {"forces",   "sprung_mass", "quarter_car",
+                                                  "two_axle", "library",     "general",
+                                                  NULL};
 _Static_assert(sizeof vehicle_model_names / sizeof vehicle_model_names[0] ==
                    sizeof vehicle_models / sizeof vehicle_models[0] + 1,
                "vehicle_model_names must list vehicle_models in order");
 
-static bd_status parse_vehicle(bd_in *in, const cJSON *j, bd_model *m) {
-  const char *path = "$.vehicle";
+static const char *const direction_names[] = {"forward", "backward", NULL};
+
+static bd_status parse_braking(bd_in *in, const cJSON *veh, const char *path,
+                               bd_vehicle_entry *e) {
+  const cJSON *j = member(veh, "braking");
+  if (!j) return BD_OK;
+  bd_path p;
+  path_key(p, path, "braking");
+  static const bd_range range_ratio = {0.0, 1.0, 1, 0};
+  bd_status st = expect_object(in, j, p, keys_braking);
+  if (st == BD_OK) st = req_quantity(in, j, p, "start", "m", range_any, &e->brake_x);
+  if (st == BD_OK) st = opt_quantity(in, j, p, "ratio", "1", range_ratio, &e->brake_ratio);
+  if (st == BD_OK)
+    st = opt_quantity(in, j, p, "rise_time", "s", range_nonneg, &e->brake_rise_time);
+  e->braking = st == BD_OK;
+  return st;
+}
+
+/* lane, start/headway, speed, direction, initial bounce, braking. */
+static bd_status parse_vehicle_common(bd_in *in, const cJSON *j, const char *path, size_t index,
+                                      const bd_model *m, bd_vehicle_entry *e) {
+  bd_status st = opt_text(in, j, path, "name", e->name, sizeof e->name);
+  const cJSON *lane = member(j, "lane");
+  if (st == BD_OK && lane) {
+    bd_path p;
+    path_key(p, path, "lane");
+    st = opt_count(in, j, path, "lane", 0, 1000, &e->lane);
+    if (st == BD_OK && e->lane >= m->lanes.n_lanes) {
+      return input_error(in, p, "must be < lanes.count = %zu (lanes are numbered from 0), got %zu",
+                         m->lanes.n_lanes, e->lane);
+    }
+  }
+  if (st == BD_OK && member(j, "start")) {
+    st = opt_quantity(in, j, path, "start", "m", range_any, &e->start_x);
+    e->has_start = 1;
+  }
+  if (st == BD_OK && member(j, "headway")) {
+    bd_path p;
+    path_key(p, path, "headway");
+    if (index == 0) {
+      return input_error(in, p, "only a vehicle after the first may have a headway (it starts "
+                                "behind the previous vehicle's front axle)");
+    }
+    if (e->has_start) return input_error(in, p, "give \"start\" or \"headway\", not both");
+    st = opt_quantity(in, j, path, "headway", "m", range_positive, &e->headway);
+  }
+  if (st == BD_OK && member(j, "speed")) {
+    st = opt_quantity(in, j, path, "speed", "m/s", range_positive, &e->speed);
+    e->has_speed = 1;
+  }
+  int dir = 0;
+  if (st == BD_OK) st = opt_choice(in, j, path, "direction", direction_names, &dir);
+  e->direction = dir == 0 ? +1 : -1;
+  if (st == BD_OK && e->headway > 0.0 && m->vehicles[index - 1].direction != e->direction) {
+    bd_path p;
+    path_key(p, path, "headway");
+    return input_error(in, p, "a headway needs the previous vehicle to travel the same "
+                              "direction (give \"start\" for oncoming traffic)");
+  }
+  if (st == BD_OK)
+    st = opt_quantity(in, j, path, "initial_bounce", "1", range_any, &e->initial_bounce);
+  if (st == BD_OK) st = parse_braking(in, j, path, e);
+  return st;
+}
+
+static bd_status parse_vehicle(bd_in *in, const cJSON *j, const char *path, size_t index,
+                               bd_model *m) {
   if (!cJSON_IsObject(j)) return type_error(in, path, "an object", j);
   int model = 0; /* "model" absent: static axle forces */
   bd_status st = opt_choice(in, j, path, "model", vehicle_model_names, &model);
+  if (st == BD_OK) st = check_keys(in, j, path, vehicle_models[model].keys);
   if (st != BD_OK) return st;
-  if (!vehicle_models[model].parse) {
-    return input_error(in, "$.vehicle.model",
-                       "vehicle model \"%s\" is not supported yet by this version "
-                       "(supported: \"forces\")",
-                       vehicle_models[model].model);
+  bd_vehicle_entry *e = &m->vehicles[index];
+  e->model = vehicle_models[model].kind;
+  st = parse_vehicle_common(in, j, path, index, m, e);
+  bd_force_vehicle fv;
+  memset(&fv, 0, sizeof fv);
+  if (st == BD_OK) st = vehicle_models[model].parse(in, j, path, e, &fv);
+  if (st != BD_OK) return st;
+  if (e->initial_bounce != 0.0 && e->vehicle.n_bodies == 0) {
+    bd_path p;
+    path_key(p, path, "initial_bounce");
+    return input_error(in, p, "needs a vehicle with a sprung body (model \"%s\" has none), got %g",
+                       vehicle_models[model].model, e->initial_bounce);
   }
-  return vehicle_models[model].parse(in, j, path, m);
+  if (!e->name[0]) snprintf(e->name, sizeof e->name, "%s", vehicle_models[model].model);
+  size_t len = strlen(e->name);
+  if (len >= sizeof e->vehicle.name) len = sizeof e->vehicle.name - 1;
+  memcpy(e->vehicle.name, e->name, len);
+  e->vehicle.name[len] = '\0';
+  if (index == 0 && e->model == BD_VMODEL_FORCES) {
+    m->vehicle = fv; /* up to BD_MAX_AXLES forces, as given */
+    snprintf(m->vehicle.name, sizeof m->vehicle.name, "%s", e->name);
+  }
+  return BD_OK;
+}
+
+/* bd_model.vehicle of an interacting first vehicle: its static axle loads
+ * and positions, for static extremes and the moving-force comparison. */
+static bd_status first_vehicle_forces(bd_in *in, const char *path, bd_model *m) {
+  const bd_vehicle_entry *e = &m->vehicles[0];
+  if (e->model == BD_VMODEL_FORCES) return BD_OK;
+  double load[BD_VEHICLE_MAX_AXLES];
+  bd_status st = bd_vehicle_static_loads(&e->vehicle, path, load, NULL, in->err);
+  if (st != BD_OK) return st;
+  bd_force_vehicle *fv = &m->vehicle;
+  fv->n_axles = e->vehicle.n_axles;
+  for (size_t j = 0; j < fv->n_axles; ++j) {
+    fv->load[j] = load[j];
+    fv->offset[j] = e->vehicle.axle[j].x;
+  }
+  snprintf(fv->name, sizeof fv->name, "%s", e->name);
+  return BD_OK;
+}
+
+/* "vehicle": {...} or "vehicles": [{...}, ...], not both. */
+static bd_status parse_traffic(bd_in *in, const cJSON *root, bd_model *m) {
+  const cJSON *one = member(root, "vehicle");
+  const cJSON *list = member(root, "vehicles");
+  if (one && list) {
+    return input_error(in, "$.vehicles",
+                       "give either \"vehicle\" (one) or \"vehicles\" (a list), not both");
+  }
+  bd_status st = BD_OK;
+  if (one) {
+    m->n_vehicles = 1;
+    st = parse_vehicle(in, one, "$.vehicle", 0, m);
+    if (st == BD_OK) st = first_vehicle_forces(in, "$.vehicle", m);
+    return st;
+  }
+  if (!list) return missing(in, "$", "vehicle", "an object, or \"vehicles\": a list of them");
+  size_t n = 0;
+  in->vehicle_list = 1;
+  st = array_of(in, list, "$.vehicles", "an array of vehicle objects", 1, BD_MAX_VEHICLES, &n);
+  m->n_vehicles = n;
+  for (size_t i = 0; st == BD_OK && i < n; ++i) {
+    bd_path p;
+    path_index(p, "$.vehicles", i);
+    st = parse_vehicle(in, cJSON_GetArrayItem(list, (int)i), p, i, m);
+  }
+  if (st == BD_OK) st = first_vehicle_forces(in, "$.vehicles[0]", m);
+  return st;
+}
+
+/* "$.vehicle" or "$.vehicles[i]", then ".key" when key is not NULL. */
+static void vehicle_path(const bd_in *in, size_t i, const char *key, bd_path out) {
+  bd_path v;
+  if (in->vehicle_list) path_index(v, "$.vehicles", i);
+  else snprintf(v, sizeof v, "$.vehicle");
+  if (key) path_key(out, v, key);
+  else memcpy(out, v, sizeof v);
+}
+
+/* A force train longer than a bd_vehicle holds is usable by the moving-force
+ * solver only (one vehicle, smooth road, no braking). */
+static bd_status check_force_trains(bd_in *in, const bd_model *m) {
+  for (size_t i = 0; i < m->n_vehicles; ++i) {
+    const bd_vehicle_entry *e = &m->vehicles[i];
+    if (e->model == BD_VMODEL_FORCES && e->vehicle.n_axles == 0 && !bd_model_is_moving_force(m)) {
+      bd_path p;
+      vehicle_path(in, i, "axles", p);
+      return input_error(in, p,
+                         "with a road, braking or several vehicles a vehicle has at most %d "
+                         "axles, got more",
+                         BD_VEHICLE_MAX_AXLES);
+    }
+  }
+  return BD_OK;
+}
+
+/* The road changes something under the wheels (its table extent matters). */
+static int road_has_surface(const bd_road_spec *r) {
+  return r->given && (r->params.iso_class != '\0' || r->params.gd_n0 > 0.0 ||
+                      r->n_features > 0 || r->n_measured > 0);
+}
+
+/* Front-axle position at t = 0 [m]: "start", else "headway" behind the
+ * previous vehicle, else the solver's default (vbi.h: -approach forward,
+ * L + approach backward with a road; 0 or L without). */
+static double start_of(const bd_model *m, size_t i, const double *x_front) {
+  const bd_vehicle_entry *e = &m->vehicles[i];
+  double L = bd_bridge_length(&m->bridge);
+  double a = m->road.given ? m->road.params.approach_length : 0.0;
+  if (e->has_start) return e->start_x;
+  if (i > 0 && e->headway > 0.0) return x_front[i - 1] - e->direction * e->headway;
+  return e->direction > 0 ? -a : L + a;
+}
+
+/* Every axle off the bridge at t = 0 (the solvers start there, vbi.h); with
+ * a road surface the front axle on the road table at the start, and the table
+ * long enough beyond the bridge for the last axle to leave on it (outside the
+ * table the road is 0: a spurious step, road.h). */
+static bd_status check_positions(bd_in *in, const bd_model *m) {
+  double L = bd_bridge_length(&m->bridge);
+  const bd_road_params *r = &m->road.params;
+  int surface = road_has_surface(&m->road);
+  double x_front[BD_MAX_VEHICLES];
+  for (size_t i = 0; i < m->n_vehicles; ++i) {
+    const bd_vehicle_entry *e = &m->vehicles[i];
+    bd_path p;
+    vehicle_path(in, i, e->has_start ? "start" : (e->headway > 0.0 ? "headway" : NULL), p);
+    double x = x_front[i] = start_of(m, i, x_front);
+    int fwd = e->direction > 0;
+    if (e->has_start && (fwd ? x > 0.0 : x < L)) {
+      return input_error(in, p,
+                         "must leave every axle off the bridge at t = 0: <= 0 m travelling "
+                         "forward, >= %.10g m (the bridge length) backward, got %.10g m",
+                         L, x);
+    }
+    if (!surface) continue;
+    double len = bd_vehicle_length(&e->vehicle);
+    /* the front axle only: the solver's own default start (-approach) leaves
+     * the rear axles before the table, which it accepts */
+    if (x < -r->approach_length || x > L + r->exit_length) {
+      return input_error(in, p,
+                         "the front axle starts at %.10g m, off the road (from %.10g m to "
+                         "%.10g m): give \"start\" or a longer %s",
+                         x, -r->approach_length, L + r->exit_length,
+                         fwd ? "$.road.approach" : "$.road.exit");
+    }
+    if (fwd ? r->exit_length < len : r->approach_length < len) {
+      return input_error(in, fwd ? "$.road.exit" : "$.road.approach",
+                         "must be >= the length of vehicle %zu, %.10g m (the road must reach "
+                         "its front axle when the last axle leaves the bridge), got %.10g m",
+                         i, len, fwd ? r->exit_length : r->approach_length);
+    }
+  }
+  return BD_OK;
+}
+
+static bd_status check_traffic(bd_in *in, const bd_model *m) {
+  bd_status st = check_force_trains(in, m);
+  if (st == BD_OK) st = check_positions(in, m);
+  return st;
 }
 
 /* ------------------------------------------------------------------------ */
@@ -864,6 +1335,276 @@ static bd_status parse_analysis(bd_in *in, const cJSON *j, bd_model *m) {
   if (st == BD_OK)
     st = opt_count(in, j, path, "sections_per_span", 2, 1000, &a->sections_per_span);
   if (st == BD_OK) st = parse_output_sections(in, j, m);
+  if (st == BD_OK)
+    st = opt_quantity(in, j, path, "vehicle_mode_fraction", "1", range_fraction,
+                      &a->vehicle_mode_fraction);
+  if (st == BD_OK) st = opt_bool(in, j, path, "convergence_check", &a->convergence_check);
+  if (st == BD_OK)
+    st = opt_quantity(in, j, path, "characteristic_k", "1", range_nonneg, &a->characteristic_k);
+  static const bd_range range_confidence = {0.0, 1.0, 1, 1};
+  if (st == BD_OK)
+    st = opt_quantity(in, j, path, "confidence", "1", range_confidence, &a->confidence);
+  return st;
+}
+
+/* ------------------------------------------------------------------------ */
+/* road                                                                      */
+
+/* One feature: a closed form of road.h, one parse function per type. */
+static bd_status parse_feature_bump(bd_in *in, const cJSON *j, const char *path,
+                                    bd_road_feature *f) {
+  double x = 0.0, h = 0.0, len = 0.0;
+  bd_status st = req_quantity(in, j, path, "position", "m", range_any, &x);
+  if (st == BD_OK) st = req_quantity(in, j, path, "height", "m", range_any, &h);
+  if (st == BD_OK && h == 0.0) {
+    bd_path p;
+    path_key(p, path, "height");
+    return input_error(in, p, "must be != 0 m (> 0 bump, < 0 dip), got 0 m");
+  }
+  if (st == BD_OK) st = req_quantity(in, j, path, "length", "m", range_positive, &len);
+  if (st == BD_OK) *f = bd_road_feature_bump(x, h, len);
+  return st;
+}
+
+static bd_status parse_feature_ramp(bd_in *in, const cJSON *j, const char *path,
+                                    bd_road_feature *f) {
+  double x = 0.0, h = 0.0; /* top end at the bridge entry by default */
+  bd_status st = req_quantity(in, j, path, "height", "m", range_any, &h);
+  if (st == BD_OK && h == 0.0) {
+    bd_path p;
+    path_key(p, path, "height");
+    return input_error(in, p, "must be != 0 m (> 0 up onto the deck, < 0 down), got 0 m");
+  }
+  if (st == BD_OK) st = opt_quantity(in, j, path, "position", "m", range_any, &x);
+  if (st == BD_OK) *f = bd_road_feature_ramp45(x, h);
+  return st;
+}
+
+static bd_status parse_feature_plank(bd_in *in, const cJSON *j, const char *path,
+                                     bd_road_feature *f) {
+  double x = 0.0, radius = 0.0;
+  /* the hub path needs a wheel larger than the 1 in board (road.h) */
+  static const bd_range range_radius = {0.0254, HUGE_VAL, 1, 0};
+  bd_status st = req_quantity(in, j, path, "position", "m", range_any, &x);
+  if (st == BD_OK) st = opt_quantity(in, j, path, "wheel_radius", "m", range_radius, &radius);
+  if (st != BD_OK) return st;
+  *f = member(j, "wheel_radius") ? bd_road_feature_plank_hub(x, radius) : bd_road_feature_plank(x);
+  return BD_OK;
+}
+
+static bd_status parse_feature_gap(bd_in *in, const cJSON *j, const char *path,
+                                   bd_road_feature *f) {
+  double x = 0.0, depth = 0.0, width = 0.0;
+  bd_status st = req_quantity(in, j, path, "position", "m", range_any, &x);
+  if (st == BD_OK) st = req_quantity(in, j, path, "depth", "m", range_positive, &depth);
+  if (st == BD_OK) st = req_quantity(in, j, path, "width", "m", range_positive, &width);
+  if (st == BD_OK) *f = bd_road_feature_gap(x, depth, width);
+  return st;
+}
+
+typedef bd_status (*bd_feature_parser)(bd_in *, const cJSON *, const char *,
+                                       bd_road_feature *);
+
+static const struct {
+  const char *type;
+  const char *const *keys;
+  bd_feature_parser parse;
+} feature_types[] = {
+    {"bump", keys_feature_bump, parse_feature_bump},
+    {"ramp", keys_feature_ramp, parse_feature_ramp},
+    {"plank", keys_feature_plank, parse_feature_plank},
+    {"gap", keys_feature_gap, parse_feature_gap},
+};
+static const char *const feature_type_names[] = {"bump", "ramp", "plank", "gap", NULL};
+_Static_assert(sizeof feature_type_names / sizeof feature_type_names[0] ==
+                   sizeof feature_types / sizeof feature_types[0] + 1,
+               "feature_type_names must list feature_types in order");
+
+static bd_status parse_features(bd_in *in, const cJSON *road, bd_road_spec *r) {
+  const char *path = "$.road.features";
+  const cJSON *j = member(road, "features");
+  if (!j) return BD_OK;
+  size_t n = 0;
+  bd_status st = array_of(in, j, path, "an array of features", 0, BD_MAX_FEATURES, &n);
+  for (size_t i = 0; st == BD_OK && i < n; ++i) {
+    bd_path p;
+    path_index(p, path, i);
+    const cJSON *f = cJSON_GetArrayItem(j, (int)i);
+    if (!cJSON_IsObject(f)) return type_error(in, p, "a feature object", f);
+    if (!member(f, "type")) return missing(in, p, "type", "bump, ramp, plank or gap");
+    int type = 0;
+    st = opt_choice(in, f, p, "type", feature_type_names, &type);
+    if (st == BD_OK) st = check_keys(in, f, p, feature_types[type].keys);
+    if (st == BD_OK) st = feature_types[type].parse(in, f, p, &r->feature[i]);
+  }
+  r->n_features = n;
+  return st;
+}
+
+/* Text of a CSV line without the end of line, for messages. */
+static void csv_excerpt(const char *line, char *buf, size_t size) {
+  size_t n = strcspn(line, "\r\n");
+  if (n + 1 > size) n = size - 1;
+  memcpy(buf, line, n);
+  buf[n] = '\0';
+}
+
+/* The header: "x_m,r_m" (both in metres) or "x_m,r_mm" (r in millimetres);
+ * spaces around the names are ignored.  Returns the scale of r, 0 if bad. */
+static double csv_header_scale(const char *line) {
+  char h[64] = "";
+  size_t o = 0;
+  for (const char *c = line; *c && *c != '\n' && *c != '\r' && o + 1 < sizeof h; ++c) {
+    if (*c != ' ' && *c != '\t') h[o++] = *c;
+  }
+  h[o] = '\0';
+  if (strcmp(h, "x_m,r_m") == 0) return 1.0;
+  if (strcmp(h, "x_m,r_mm") == 0) return 1e-3;
+  return 0.0;
+}
+
+/* One data line "x,r" (two numbers, optional spaces). */
+static int csv_pair(const char *line, double *x, double *r) {
+  char *end = NULL;
+  errno = 0;
+  *x = strtod(line, &end);
+  if (end == line || errno) return 0;
+  while (*end == ' ' || *end == '\t') ++end;
+  if (*end != ',') return 0;
+  const char *s = end + 1;
+  *r = strtod(s, &end);
+  if (end == s || errno) return 0;
+  while (*end == ' ' || *end == '\t' || *end == '\r' || *end == '\n') ++end;
+  return *end == '\0' && isfinite(*x) && isfinite(*r);
+}
+
+/* The measured profile file (see README: header, then x [m], r [m or mm]
+ * per line; '#' lines and blank lines skipped; x strictly increasing). */
+static bd_status read_measured(bd_in *in, const char *file, const char *shown, bd_road_spec *r) {
+  const char *path = "$.road.measured";
+  FILE *f = fopen(file, "r");
+  if (!f) return input_error(in, path, "cannot open %s: %s", shown, strerror(errno));
+  char line[512], text[80];
+  size_t lineno = 0, n = 0;
+  double scale = 0.0;
+  bd_status st = BD_OK;
+  while (st == BD_OK && fgets(line, sizeof line, f)) {
+    ++lineno;
+    if (!strchr(line, '\n') && !feof(f)) {
+      st = input_error(in, path, "%s:%zu: line longer than %zu characters", shown, lineno,
+                       sizeof line - 2);
+      break;
+    }
+    const char *c = line;
+    while (*c == ' ' || *c == '\t') ++c;
+    if (*c == '#' || *c == '\n' || *c == '\r' || *c == '\0') continue;
+    csv_excerpt(c, text, sizeof text);
+    if (scale == 0.0) {
+      scale = csv_header_scale(c);
+      if (scale == 0.0)
+        st = input_error(in, path, "%s:%zu: expected the header \"x_m,r_m\" or \"x_m,r_mm\", got \"%s\"",
+                         shown, lineno, text);
+      continue;
+    }
+    double x = 0.0, v = 0.0;
+    if (!csv_pair(c, &x, &v)) {
+      st = input_error(in, path, "%s:%zu: expected two numbers \"x,r\", got \"%s\"", shown,
+                       lineno, text);
+    } else if (n >= BD_MAX_MEASURED) {
+      st = input_error(in, path, "%s:%zu: more than %d points", shown, lineno, BD_MAX_MEASURED);
+    } else if (n > 0 && !(x > r->measured_x[n - 1])) {
+      st = input_error(in, path, "%s:%zu: x must be strictly increasing, got %.10g m after %.10g m",
+                       shown, lineno, x, r->measured_x[n - 1]);
+    } else {
+      r->measured_x[n] = x;
+      r->measured_r[n] = v * scale;
+      ++n;
+    }
+  }
+  fclose(f);
+  if (st == BD_OK && n < 2)
+    st = input_error(in, path, "%s: needs at least 2 points, got %zu", shown, n);
+  r->n_measured = st == BD_OK ? n : 0;
+  return st;
+}
+
+static bd_status parse_measured(bd_in *in, const cJSON *road, bd_road_spec *r) {
+  const cJSON *j = member(road, "measured");
+  if (!j) return BD_OK;
+  if (!cJSON_IsString(j) || !j->valuestring[0])
+    return type_error(in, "$.road.measured", "the name of a CSV file", j);
+  char file[2200];
+  if (j->valuestring[0] == '/') snprintf(file, sizeof file, "%s", j->valuestring);
+  else snprintf(file, sizeof file, "%s/%s", in->base_dir, j->valuestring);
+  snprintf(r->measured_file, sizeof r->measured_file, "%s", j->valuestring);
+  return read_measured(in, file, file, r);
+}
+
+/* "class" A..H or "gd_n0", with the spectrum's shape and band. */
+static bd_status parse_random(bd_in *in, const cJSON *j, bd_road_params *p) {
+  const char *path = "$.road";
+  const cJSON *cls = member(j, "class");
+  if (cls && member(j, "gd_n0"))
+    return input_error(in, "$.road.gd_n0", "give \"class\" or \"gd_n0\", not both");
+  if (cls) {
+    if (!cJSON_IsString(cls) || strlen(cls->valuestring) != 1 ||
+        bd_road_psd_class_value(cls->valuestring[0]) == 0.0)
+      return type_error(in, "$.road.class", "an ISO 8608 class \"A\" to \"H\"", cls);
+    p->iso_class = (char)toupper((unsigned char)cls->valuestring[0]);
+  }
+  bd_status st = opt_quantity(in, j, path, "gd_n0", "m^3", range_positive, &p->gd_n0);
+  if (st == BD_OK) st = opt_quantity(in, j, path, "waviness", "1", range_positive, &p->waviness);
+  if (st == BD_OK) st = opt_quantity(in, j, path, "n_min", "1/m", range_positive, &p->n_min);
+  if (st == BD_OK) st = opt_quantity(in, j, path, "n_max", "1/m", range_positive, &p->n_max);
+  if (st == BD_OK && !(p->n_max > p->n_min))
+    return input_error(in, member(j, "n_max") ? "$.road.n_max" : "$.road.n_min",
+                       "n_max must be > n_min = %.10g cycle/m, got %.10g cycle/m", p->n_min,
+                       p->n_max);
+  if (st == BD_OK) st = opt_count(in, j, path, "harmonics", 1, 1000000, &p->n_harmonics);
+  size_t seed = (size_t)p->seed;
+  /* 2^53: every integer up to it is exact in a JSON number */
+  if (st == BD_OK) st = opt_count(in, j, path, "seed", 0, (size_t)1 << 53, &seed);
+  p->seed = (uint64_t)seed;
+  return st;
+}
+
+/* The checks of bd_road_build that depend only on the input, reported at
+ * the key the user wrote. */
+static bd_status check_road_grid(bd_in *in, const cJSON *j, const bd_road_params *p) {
+  if (p->tyre_patch > 0.0 && p->dx > p->tyre_patch / 4.0) {
+    return input_error(in, member(j, "dx") ? "$.road.dx" : "$.road.tyre_patch",
+                       "dx must be <= tyre_patch / 4 = %.10g m, got dx = %.10g m",
+                       p->tyre_patch / 4.0, p->dx);
+  }
+  int random = p->iso_class != '\0' || p->gd_n0 > 0.0;
+  if (random && p->n_max > 0.25 / p->dx) {
+    return input_error(in, member(j, "n_max") ? "$.road.n_max" : "$.road.dx",
+                       "n_max must be <= 1/(4 dx) = %.10g cycle/m (4 samples per wave), got "
+                       "%.10g cycle/m",
+                       0.25 / p->dx, p->n_max);
+  }
+  return BD_OK;
+}
+
+static bd_status parse_road(bd_in *in, const cJSON *j, bd_model *m) {
+  const char *path = "$.road";
+  bd_road_spec *r = &m->road;
+  bd_road_params *p = &r->params;
+  bd_status st = expect_object(in, j, path, keys_road);
+  if (st != BD_OK) return st;
+  r->given = 1;
+  st = parse_random(in, j, p);
+  int random = p->iso_class != '\0' || p->gd_n0 > 0.0;
+  r->n_profiles = random ? 10 : 1;
+  if (st == BD_OK) st = opt_count(in, j, path, "profiles", 1, 1000, &r->n_profiles);
+  if (st == BD_OK) st = opt_quantity(in, j, path, "tyre_patch", "m", range_nonneg, &p->tyre_patch);
+  if (st == BD_OK)
+    st = opt_quantity(in, j, path, "approach", "m", range_nonneg, &p->approach_length);
+  if (st == BD_OK) st = opt_quantity(in, j, path, "exit", "m", range_nonneg, &p->exit_length);
+  if (st == BD_OK) st = opt_quantity(in, j, path, "dx", "m", range_positive, &p->dx);
+  if (st == BD_OK) st = check_road_grid(in, j, p);
+  if (st == BD_OK) st = parse_features(in, j, r);
+  if (st == BD_OK) st = parse_measured(in, j, r);
   return st;
 }
 
@@ -881,21 +1622,14 @@ static bd_status parse_root(bd_in *in, const cJSON *root, bd_model *m) {
   if (!(j = member(root, "bridge"))) return missing(in, "$", "bridge", "an object");
   if ((st = parse_bridge(in, j, m)) != BD_OK) return st;
   if ((j = member(root, "lanes")) && (st = parse_lanes(in, j, &m->lanes)) != BD_OK) return st;
-  if (member(root, "vehicles")) {
-    return input_error(in, "$.vehicles",
-                       "several vehicles are not supported yet by this version "
-                       "(give one \"vehicle\")");
-  }
-  if (!(j = member(root, "vehicle"))) return missing(in, "$", "vehicle", "an object");
-  if ((st = parse_vehicle(in, j, m)) != BD_OK) return st;
+  if ((st = parse_traffic(in, root, m)) != BD_OK) return st;
   if (!(j = member(root, "speeds"))) {
     return missing(in, "$", "speeds", "a list of speeds or {\"from\", \"to\", \"step\"}");
   }
   if ((st = parse_speeds(in, j, &m->speeds)) != BD_OK) return st;
   if ((j = member(root, "analysis")) && (st = parse_analysis(in, j, m)) != BD_OK) return st;
-  /* road: checked for known keys, not acted upon yet (smooth road) */
-  if ((j = member(root, "road"))) st = expect_object(in, j, "$.road", keys_road);
-  return st;
+  if ((j = member(root, "road")) && (st = parse_road(in, j, m)) != BD_OK) return st;
+  return check_traffic(in, m);
 }
 
 /* Line and column (1-based, columns in bytes) of pos in text. */
@@ -923,8 +1657,16 @@ static bd_status syntax_error(bd_in *in, const char *text, const char *pos) {
 }
 
 /* Parse n bytes of text (NUL-terminated at text[n]). */
-static bd_status parse_buffer(const char *text, size_t n, const char *name, bd_model *out,
-                              bd_error *err) {
+/* The directory part of name ("." when none) into dir[size]. */
+static void dir_of(const char *name, char *dir, size_t size) {
+  const char *slash = name ? strrchr(name, '/') : NULL;
+  if (!slash) snprintf(dir, size, ".");
+  else if (slash == name) snprintf(dir, size, "/");
+  else snprintf(dir, size, "%.*s", (int)(slash - name), name);
+}
+
+static bd_status parse_buffer(const char *text, size_t n, const char *name,
+                              const bd_input_options *opt, bd_model *out, bd_error *err) {
   bd_model_default(out);
   bd_input_sha256_hex(text, n, out->sha256);
   if (name) snprintf(out->source_file, sizeof out->source_file, "%s", name);
@@ -935,7 +1677,10 @@ static bd_status parse_buffer(const char *text, size_t n, const char *name, bd_m
   }
   bd_error local;
   bd_error_init(&local);
-  bd_in in = {NULL, err ? err : &local};
+  char base_dir[1024];
+  dir_of(name, base_dir, sizeof base_dir);
+  bd_in in = {NULL, err ? err : &local,
+              (opt && opt->rules_dir) ? opt->rules_dir : bd_rules_default_dir(), base_dir, 0};
   bd_status st = BD_OK;
   if (strlen(text) != n) {
     size_t line, col;
@@ -966,12 +1711,27 @@ static bd_status parse_buffer(const char *text, size_t n, const char *name, bd_m
   return st;
 }
 
-bd_status bd_input_parse(const char *text, const char *name, bd_model *out, bd_error *err) {
+bd_input_options bd_input_options_default(void) {
+  bd_input_options o = {NULL};
+  return o;
+}
+
+bd_status bd_input_parse_opts(const char *text, const char *name, const bd_input_options *opt,
+                              bd_model *out, bd_error *err) {
   if (!text || !out) return bd_error_set(err, BD_ERR_INTERNAL, "bd_input_parse", "NULL argument");
-  return parse_buffer(text, strlen(text), name, out, err);
+  return parse_buffer(text, strlen(text), name, opt, out, err);
+}
+
+bd_status bd_input_parse(const char *text, const char *name, bd_model *out, bd_error *err) {
+  return bd_input_parse_opts(text, name, NULL, out, err);
 }
 
 bd_status bd_input_load(const char *path, bd_model *out, bd_error *err) {
+  return bd_input_load_opts(path, NULL, out, err);
+}
+
+bd_status bd_input_load_opts(const char *path, const bd_input_options *opt, bd_model *out,
+                             bd_error *err) {
   if (!path || !out) return bd_error_set(err, BD_ERR_INTERNAL, "bd_input_load", "NULL argument");
   FILE *f = fopen(path, "rb");
   if (!f) {
@@ -996,7 +1756,7 @@ bd_status bd_input_load(const char *path, bd_model *out, bd_error *err) {
                       BD_INPUT_MAX_BYTES);
   } else {
     buf[n] = '\0';
-    st = parse_buffer(buf, n, path, out, err);
+    st = parse_buffer(buf, n, path, opt, out, err);
   }
   free(buf);
   return st;

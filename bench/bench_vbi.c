@@ -1,0 +1,166 @@
+/* bench_vbi.c - crossings per second of the VBI solver.
+ *
+ * (a) sprung mass (kappa 0.2, phi 0.7) on a 20 m simple span, 5 modes, flat
+ *     road, 20 m/s;
+ * (b) the 40 t 5-axle truck (rules/vehicles/truck5-40t.json) on the 15 m slab
+ *     of [GonzalezSchmidt2017] (f1 = 5.655 Hz, 3%), 10 modes, ISO class A
+ *     road with a 100 m approach: the sweep 10..130 km/h x 20 profiles
+ *     (260 crossings), OpenMP over crossings when built with it.
+ * Usage: bench_vbi [n_modes_b] [profiles] [bridge_mode_fraction]
+ *        (defaults 10, 20, the bd_vbi_params default)
+ */
+#define _POSIX_C_SOURCE 199309L /* clock_gettime */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include <gsl/gsl_errno.h>
+
+#ifdef BD_HAVE_OPENMP
+#include <omp.h>
+#endif
+
+#include "bridgedyn/bridge.h"
+#include "bridgedyn/modes.h"
+#include "bridgedyn/response.h"
+#include "bridgedyn/road.h"
+#include "bridgedyn/vbi.h"
+#include "bridgedyn/vehicle.h"
+
+static double now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static bd_vehicle truck40(void) {
+  bd_vehicle v = bd_vehicle_empty();
+  v.n_bodies = 2;
+  v.n_axles = 5;
+  v.n_joints = 1;
+  v.body[0] = (bd_vehicle_body){6000.0, 1.5e4, 0.72, 1.0};
+  v.body[1] = (bd_vehicle_body){29900.0, 4.0e5, 247400.0 / 29900.0, 1.8};
+  double x[5] = {0.0, 3.6, 9.9, 11.2, 12.5}, m[5] = {700, 1000, 800, 800, 800};
+  double ks[5] = {400e3, 1000e3, 750e3, 750e3, 750e3};
+  double kt[5] = {1750e3, 3500e3, 3500e3, 3500e3, 3500e3};
+  double kg[5] = {7000.0, 11500.0, 21500.0 / 3, 21500.0 / 3, 21500.0 / 3};
+  for (size_t j = 0; j < 5; j++) {
+    v.axle[j].x = x[j];
+    v.axle[j].mass = m[j];
+    v.axle[j].body = j < 2 ? 0 : 1;
+    v.suspension[j] = (bd_vehicle_suspension){ks[j], 10e3, 0.0};
+    v.tyre[j] = (bd_vehicle_tyre){kt[j], 6e3, 0};
+    v.static_load[j] = kg[j] * BD_VEHICLE_GRAVITY;
+  }
+  v.loads_given = 1;
+  v.joint[0] = (bd_vehicle_joint){0, 1, 3.1};
+  return v;
+}
+
+static int setup(double L, double mass, double f1, double zeta, size_t nm, bd_modes **m,
+                 bd_error *err) {
+  double EI = mass * pow(2.0 * L * L * f1 / 3.141592653589793, 2.0);
+  bd_bridge b = bd_bridge_simple(L, EI, mass, zeta);
+  bd_modes_params mp = bd_modes_params_default();
+  mp.n_modes = nm;
+  return bd_modes_solve(&b, &mp, m, err) == BD_OK;
+}
+
+int main(int argc, char **argv) {
+  gsl_set_error_handler_off();
+  size_t nm_b = argc > 1 ? (size_t)atoi(argv[1]) : 10;
+  size_t nprof = argc > 2 ? (size_t)atoi(argv[2]) : 20;
+  double frac = argc > 3 ? atof(argv[3]) : bd_vbi_params_default().bridge_mode_fraction;
+  bd_error err;
+  bd_error_init(&err);
+  bd_response_params rp = bd_response_params_default();
+
+  /* (a) */
+  bd_modes *ma = NULL;
+  bd_response *ra = NULL;
+  if (!setup(20.0, 5000.0, 4.0, 0.02, 5, &ma, &err) ||
+      bd_response_alloc(ma, &rp, NULL, 0, &ra, &err)) {
+    fprintf(stderr, "setup: %s\n", err.message);
+    return 1;
+  }
+  bd_vehicle sm;
+  bd_vehicle_sprung_mass(0.2 * 1e5, 0.7 * 4.0, 0.02, &sm, &err);
+  bd_vbi_vehicle va = bd_vbi_vehicle_default(&sm);
+  bd_vbi_params p = bd_vbi_params_default();
+  bd_vbi_result res;
+  int n_a = 200;
+  double t0 = now();
+  for (int k = 0; k < n_a; k++)
+    if (bd_vbi_run(ma, ra, NULL, &va, 1, &p, NULL, NULL, &res, &err)) {
+      fprintf(stderr, "run: %s\n", err.message);
+      return 1;
+    }
+  double ta = now() - t0;
+  printf("(a) sprung mass, 20 m, 5 modes: %.1f crossings/s (%zu steps, dt %.3g s, DAF %.4f)\n",
+         n_a / ta, res.steps, res.dt, res.daf.daf_moment);
+
+  /* (b) */
+  bd_modes *mb = NULL;
+  if (!setup(15.0, 28125.0, 5.655, 0.03, nm_b, &mb, &err)) {
+    fprintf(stderr, "setup: %s\n", err.message);
+    return 1;
+  }
+  bd_vehicle tr = truck40();
+  int n_speeds = 13;
+  size_t n_b = (size_t)n_speeds * nprof, steps_total = 0;
+  double daf_sum = 0.0;
+  int fail = 0;
+  t0 = now();
+#ifdef BD_HAVE_OPENMP
+#pragma omp parallel reduction(+ : steps_total, daf_sum, fail)
+#endif
+  {
+    bd_response *rb = NULL;
+    bd_error e2;
+    bd_error_init(&e2);
+    if (bd_response_alloc(mb, &rp, NULL, 0, &rb, &e2)) fail++;
+#ifdef BD_HAVE_OPENMP
+#pragma omp for schedule(dynamic)
+#endif
+    for (size_t i = 0; i < n_b; i++) {
+      if (!rb) continue;
+      size_t prof = i % nprof;
+      double kmh = 10.0 + 10.0 * (double)(i / nprof);
+      bd_road_params rdp = bd_road_params_default();
+      rdp.bridge_length = 15.0;
+      rdp.exit_length = 20.0;
+      rdp.iso_class = 'A';
+      rdp.seed = 7;
+      bd_road *road = NULL;
+      bd_vbi_result r;
+      if (bd_road_build(&rdp, prof, &road, &e2)) {
+        fail++;
+        continue;
+      }
+      bd_vbi_vehicle vb = bd_vbi_vehicle_default(&tr);
+      vb.speed = kmh / 3.6;
+      bd_vbi_params pb = bd_vbi_params_default();
+      pb.bridge_mode_fraction = frac;
+      if (bd_vbi_run(mb, rb, road, &vb, 1, &pb, NULL, NULL, &r, &e2)) fail++;
+      steps_total += r.steps;
+      daf_sum += r.daf.daf_moment;
+      bd_road_free(road);
+    }
+    bd_response_free(rb);
+  }
+  double tb = now() - t0;
+  int threads = 1;
+#ifdef BD_HAVE_OPENMP
+  threads = omp_get_max_threads();
+#endif
+  printf("(b) 5-axle truck, 15 m, %zu modes (mode fraction %.3g), 100 m approach, class A: %zu "
+         "crossings in %.2f s on %d thread(s) = %.1f crossings/s (%.0f steps/crossing, mean "
+         "DAmF %.5f)%s\n",
+         nm_b, frac, n_b, tb, threads, (double)n_b / tb, (double)steps_total / (double)n_b,
+         daf_sum / (double)n_b, fail ? " FAILURES" : "");
+  bd_response_free(ra);
+  bd_modes_free(ma);
+  bd_modes_free(mb);
+  return fail ? 1 : 0;
+}

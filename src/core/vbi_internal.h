@@ -1,0 +1,124 @@
+/* vbi_internal.h - private to vbi.c and vbi_step.c: the VBI workspace.
+ *
+ * Global DOF numbering: bridge modal coordinates 0..nm-1, then the vehicle
+ * DOFs of every vehicle in order (vbi.h); the linear system appends one
+ * Lagrange multiplier per active constraint (joints, rigid tyres in contact,
+ * locked friction sliders).  While the bridge is not yet loaded its rows are
+ * left out (w->active = 0).
+ */
+#ifndef BD_VBI_INTERNAL_H
+#define BD_VBI_INTERNAL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "bridgedyn/vbi.h"
+
+#define PI 3.14159265358979323846
+#define NONE SIZE_MAX
+
+typedef struct {
+  size_t veh, axle, dof; /* dof NONE for a constant force */
+  double P;              /* static load [N] */
+  double kt, ct;
+  int rigid;
+  double Ds;            /* static compression [m] */
+  int contact;          /* 1 in contact */
+  double x, F, D;       /* accepted position, total force, compression incr. */
+  double x1, F1, D1, g1;/* trial values */
+  double g0;            /* event function at the accepted state */
+  int locked;
+} contact_t;
+
+typedef struct {
+  size_t c;                 /* contact index (its axle) */
+  size_t dof_a, dof_z, dof_t;
+  double coef_t;            /* pitch coefficient x_cg - x */
+  double Flim;
+  int state;                /* 0 stick, +1 / -1 slip direction */
+  double lock;              /* delta while stuck [m] */
+  double force, force1;     /* friction force, accepted / trial [N] */
+  double g0, g1;
+  int locked;
+  double t_prev, d_prev;    /* previous accepted state (NaN: none in this regime) */
+} friction_t;
+
+typedef struct {
+  size_t dof_a, dof_b;      /* bounce DOFs */
+  size_t pit_a, pit_b;      /* pitch DOFs or NONE */
+  double ca, cb;            /* pitch coefficients */
+} joint_t;
+
+typedef struct {
+  const bd_vbi_vehicle *in;
+  size_t dof0, c0, nc;
+  double x, v, x1, v1;      /* front axle position [m], speed [m/s] */
+  double x_start;           /* front axle position at t = 0 [m] */
+  double t_brake;           /* braking start time [s] or NaN */
+  double t_brake1;
+  int stopped, stopped1;
+  double mass;
+  double brake_moment[BD_VEHICLE_MAX_BODIES]; /* per unit braking force [m] */
+  size_t pitch_dof[BD_VEHICLE_MAX_BODIES];
+} vrun_t;
+
+typedef struct {
+  const bd_modes *m;
+  const bd_road *road;
+  const bd_vbi_params *p;
+  size_t nm, nv, n;          /* modes, vehicle DOFs, total */
+  size_t ncon_max;
+  double L;
+  int active;                /* bridge DOFs in the system */
+  size_t nveh;
+  vrun_t veh[BD_VBI_MAX_VEHICLES];
+  size_t ncont;
+  contact_t con[BD_VBI_MAX_CONTACTS];
+  size_t nfric;
+  friction_t fr[BD_VBI_MAX_CONTACTS];
+  size_t njoint;
+  joint_t jt[BD_VBI_MAX_VEHICLES * BD_VEHICLE_MAX_JOINTS];
+  /* bridge */
+  double *omega, *zeta;
+  /* vehicle internal: diag mass, dense C, K (n_v x n_v) */
+  double *Mv, *Cv, *Kv;
+  /* state */
+  double *u, *v, *a, *u1, *v1, *a1;
+  double *lam;               /* multipliers of the last solve */
+  double *block;             /* the allocation holding u .. lam */
+  /* per contact modal values at the trial positions, ncont x nm */
+  double *phi, *dphi;
+  /* linear system */
+  double *Ad, *bd;
+  size_t *piv;               /* LU row pivots */
+  size_t nloc, ncon;         /* current system size and constraint count */
+  size_t con_kind[BD_VBI_MAX_CONTACTS * 2 + BD_VBI_MAX_VEHICLES * BD_VEHICLE_MAX_JOINTS];
+  size_t con_index[BD_VBI_MAX_CONTACTS * 2 + BD_VBI_MAX_VEHICLES * BD_VEHICLE_MAX_JOINTS];
+  int factor_valid;
+  double factor_h;
+  double h_trial;            /* step of the current trial [s] */
+  double t_trial0;           /* its start [s] */
+  /* scratch */
+  double *tmp, *tmp2;
+  double *scratch;           /* 2 n_modes */
+  double x_hist[BD_VBI_MAX_CONTACTS], f_hist[BD_VBI_MAX_CONTACTS], g_hist[BD_VBI_MAX_CONTACTS];
+  double speed_hist[BD_VBI_MAX_VEHICLES];
+} ws_t;
+
+enum { CON_JOINT = 0, CON_TYRE = 1, CON_STICK = 2 };
+
+
+/* Where accepted steps go (responses, history, result); vbi.c. */
+typedef struct bd_vbi_sink bd_vbi_sink;
+void bd_vbi_sink_accept(ws_t *w, bd_vbi_sink *s, double t);
+
+/* vbi_step.c: static equilibrium at t = 0 (with the initial bounce), and one
+ * step of h_full with event location (every sub-step goes to the sink). */
+bd_status bd_vbi_step_initial(ws_t *w, bd_vbi_result *out, bd_error *err);
+bd_status bd_vbi_step_advance(ws_t *w, double *t, double h_full, bd_vbi_result *out,
+                              bd_vbi_sink *sink, bd_error *err);
+
+static inline int on_bridge(const ws_t *w, double x) { return w->m && x >= 0.0 && x <= w->L; }
+static inline double road_r(const ws_t *w, double x) { return bd_road_elevation(w->road, x); }
+
+#endif

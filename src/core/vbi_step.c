@@ -1,0 +1,777 @@
+/* vbi_step.c - the VBI time step: kinematics, assembly, solution, events.
+ *
+ * Method: Newmark average acceleration in displacement form on the coupled
+ * modal + vehicle system with Lagrange multipliers (see vbi.c and vbi.h for
+ * the equations); dense LU with partial pivoting; nonsmooth events (contact
+ * loss / landing, friction stick / slip) located by cutting the step at the
+ * regula-falsi zero of the event function, then switching the state; rates
+ * projected onto a constraint that starts to act.
+ * Ref: [HumarKashif1993] eq. (5)-(6); [GuptaTraillNash1980] eq. (1)-(7),
+ *      Fig. 4-5; Newmark (1959).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "vbi_internal.h"
+
+/* ------------------------------------------------------------------ */
+/* kinematics                                                          */
+
+/* Front-axle position and speed of vehicle k at t0 + h (trial). */
+static void kinematics_trial(ws_t *w, double t0, double h) {
+  for (size_t k = 0; k < w->nveh; k++) {
+    vrun_t *R = &w->veh[k];
+    const bd_vbi_vehicle *in = R->in;
+    R->t_brake1 = R->t_brake;
+    R->stopped1 = R->stopped;
+    if (R->stopped) {
+      R->x1 = R->x;
+      R->v1 = 0.0;
+      continue;
+    }
+    double dir = in->direction < 0 ? -1.0 : 1.0;
+    if (in->braking && isnan(R->t_brake) && dir * (R->x - in->brake_x) >= 0.0)
+      R->t_brake1 = t0; /* passes brake_x: brakes from this step on */
+    if (isnan(R->t_brake1)) {
+      R->x1 = R->x + dir * R->v * h;
+      R->v1 = R->v;
+      continue;
+    }
+    /* deceleration d(t) = ratio g min(1, (t - tb)/rise): integrate exactly
+     * over [t0, t0 + h] in at most two linear pieces */
+    double dmax = in->brake_ratio * BD_VEHICLE_GRAVITY, tb = R->t_brake1;
+    double rise = in->brake_rise_time > 0.0 ? in->brake_rise_time : 0.0;
+    double te = tb + rise, v = R->v, x = R->x, t = t0;
+    double cut[2] = {fmin(fmax(te, t0), t0 + h), t0 + h};
+    for (int s = 0; s < 2; s++) {
+      double dtp = cut[s] - t;
+      if (dtp <= 0.0) continue;
+      double d0 = rise > 0.0 ? dmax * fmin(1.0, (t - tb) / rise) : dmax;
+      double dd = (t < te && rise > 0.0) ? dmax / rise : 0.0; /* d' */
+      double vn = v - d0 * dtp - 0.5 * dd * dtp * dtp;
+      x += dir * (v * dtp - 0.5 * d0 * dtp * dtp - dd * dtp * dtp * dtp / 6.0);
+      v = vn;
+      t = cut[s];
+    }
+    if (v <= w->p->stop_speed) {
+      v = 0.0;
+      R->stopped1 = 1;
+    }
+    R->x1 = x;
+    R->v1 = v;
+  }
+}
+
+static double braking_force(const ws_t *w, const vrun_t *R, double t) {
+  const bd_vbi_vehicle *in = R->in;
+  if (isnan(R->t_brake1)) return 0.0;
+  double s = in->brake_rise_time > 0.0 ? fmin(1.0, (t - R->t_brake1) / in->brake_rise_time) : 1.0;
+  (void)w;
+  return fmax(s, 0.0) * in->brake_ratio * R->mass * BD_VEHICLE_GRAVITY;
+}
+
+
+/* Contact positions at the trial time and the modal values there. */
+static void contacts_trial(ws_t *w) {
+  for (size_t c = 0; c < w->ncont; c++) {
+    contact_t *C = &w->con[c];
+    const vrun_t *R = &w->veh[C->veh];
+    double dir = R->in->direction < 0 ? -1.0 : 1.0;
+    C->x1 = R->x1 - dir * R->in->vehicle.axle[C->axle].x;
+    double *ph = w->phi + c * w->nm, *dph = w->dphi + c * w->nm;
+    if (w->nm && on_bridge(w, C->x1)) {
+      bd_modes_eval(w->m, C->x1, ph, dph, NULL);
+    } else {
+      for (size_t i = 0; i < w->nm; i++) ph[i] = dph[i] = 0.0;
+    }
+  }
+}
+
+static int any_contact_on_bridge(const ws_t *w) {
+  for (size_t c = 0; c < w->ncont; c++)
+    if (on_bridge(w, w->con[c].x1)) return 1;
+  return 0;
+}
+
+/* ------------------------------------------------------------------ */
+/* assembly                                                            */
+
+typedef struct {
+  double a0, a1, a2, a3;
+} nm_coef;
+
+static nm_coef newmark(double h) {
+  nm_coef c = {4.0 / (h * h), 2.0 / h, 4.0 / h, 1.0};
+  return c;
+}
+
+/* Contact vector B (bridge part -phi when the bridge is active, axle +1)
+ * dotted with x. */
+static double B_dot(const ws_t *w, size_t c, const double *x) {
+  const contact_t *C = &w->con[c];
+  double s = x[C->dof];
+  if (w->active) {
+    const double *ph = w->phi + c * w->nm;
+    for (size_t i = 0; i < w->nm; i++) s -= ph[i] * x[i];
+  }
+  return s;
+}
+
+static double D_dot(const ws_t *w, size_t c, double vc, const double *x) {
+  double s = 0.0;
+  if (w->active) {
+    const double *dph = w->dphi + c * w->nm;
+    for (size_t i = 0; i < w->nm; i++) s -= vc * dph[i] * x[i];
+  }
+  return s;
+}
+
+static double contact_speed(const ws_t *w, const contact_t *C) {
+  const vrun_t *R = &w->veh[C->veh];
+  double dir = R->in->direction < 0 ? -1.0 : 1.0;
+  return dir * R->v1;
+}
+
+static double road_s(const ws_t *w, double x) { return bd_road_slope(w->road, x); }
+
+/* Global index -> local row (bridge rows dropped while inactive). */
+static size_t loc(const ws_t *w, size_t g) { return w->active ? g : g - w->nm; }
+
+static void A_add(ws_t *w, size_t gi, size_t gj, double val) {
+  w->Ad[loc(w, gi) * w->nloc + loc(w, gj)] += val;
+}
+
+/* Add s * (vector over global DOFs given as: axle dof coefficient 1 and
+ * bridge -phi) outer (same-or-D) to A. */
+static void add_contact_matrix(ws_t *w, size_t c, double kbb, double cbd, double vc) {
+  const contact_t *C = &w->con[c];
+  size_t nm = w->active ? w->nm : 0, a = C->dof;
+  const double *ph = w->phi + c * w->nm, *dph = w->dphi + c * w->nm;
+  /* B B^T */
+  A_add(w, a, a, kbb);
+  for (size_t i = 0; i < nm; i++) {
+    A_add(w, a, i, -kbb * ph[i] + cbd * (-vc * dph[i]));
+    A_add(w, i, a, -kbb * ph[i]);
+    for (size_t j = 0; j < nm; j++)
+      A_add(w, i, j, kbb * ph[i] * ph[j] + cbd * ph[i] * vc * dph[j]);
+  }
+}
+
+/* Constraint row r (local index nrow) with its column. */
+static void con_entry(ws_t *w, size_t row, size_t g, double val) {
+  size_t r = (w->n - (w->active ? 0 : w->nm)) + row;
+  w->Ad[r * w->nloc + loc(w, g)] += val;
+  w->Ad[loc(w, g) * w->nloc + r] += val;
+}
+
+static void assemble_matrix(ws_t *w, double h) {
+  nm_coef k = newmark(h);
+  size_t nfree = w->n - (w->active ? 0 : w->nm);
+  /* constraint list */
+  size_t nc = 0;
+  for (size_t j = 0; j < w->njoint; j++) {
+    w->con_kind[nc] = CON_JOINT;
+    w->con_index[nc++] = j;
+  }
+  for (size_t c = 0; c < w->ncont; c++)
+    if (w->con[c].dof != NONE && w->con[c].rigid && w->con[c].contact) {
+      w->con_kind[nc] = CON_TYRE;
+      w->con_index[nc++] = c;
+    }
+  for (size_t f = 0; f < w->nfric; f++)
+    if (w->fr[f].state == 0) {
+      w->con_kind[nc] = CON_STICK;
+      w->con_index[nc++] = f;
+    }
+  w->ncon = nc;
+  w->nloc = nfree + nc;
+  memset(w->Ad, 0, w->nloc * w->nloc * sizeof(double));
+  if (w->active)
+    for (size_t i = 0; i < w->nm; i++)
+      A_add(w, i, i, k.a0 + k.a1 * 2.0 * w->zeta[i] * w->omega[i] + w->omega[i] * w->omega[i]);
+  for (size_t i = 0; i < w->nv; i++) {
+    size_t gi = w->nm + i;
+    A_add(w, gi, gi, k.a0 * w->Mv[i]);
+    for (size_t j = 0; j < w->nv; j++)
+      A_add(w, gi, w->nm + j, k.a1 * w->Cv[i * w->nv + j] + w->Kv[i * w->nv + j]);
+  }
+  for (size_t c = 0; c < w->ncont; c++) {
+    const contact_t *C = &w->con[c];
+    if (C->dof == NONE || C->rigid || !C->contact) continue;
+    add_contact_matrix(w, c, C->kt + k.a1 * C->ct, C->ct, contact_speed(w, C));
+  }
+  for (size_t r = 0; r < nc; r++) {
+    size_t id = w->con_index[r];
+    if (w->con_kind[r] == CON_JOINT) {
+      const joint_t *J = &w->jt[id];
+      con_entry(w, r, J->dof_a, 1.0);
+      if (J->pit_a != NONE) con_entry(w, r, J->pit_a, J->ca);
+      con_entry(w, r, J->dof_b, -1.0);
+      if (J->pit_b != NONE) con_entry(w, r, J->pit_b, -J->cb);
+    } else if (w->con_kind[r] == CON_TYRE) {
+      const contact_t *C = &w->con[id];
+      con_entry(w, r, C->dof, 1.0);
+      if (w->active)
+        for (size_t i = 0; i < w->nm; i++) con_entry(w, r, i, -w->phi[id * w->nm + i]);
+    } else {
+      const friction_t *F = &w->fr[id];
+      con_entry(w, r, F->dof_a, 1.0);
+      con_entry(w, r, F->dof_z, -1.0);
+      if (F->dof_t != NONE) con_entry(w, r, F->dof_t, -F->coef_t);
+    }
+  }
+}
+
+static double fr_delta(const friction_t *F, const double *x) {
+  double d = x[F->dof_a] - x[F->dof_z];
+  if (F->dof_t != NONE) d -= F->coef_t * x[F->dof_t];
+  return d;
+}
+
+static void rhs_add(ws_t *w, size_t g, double val) { w->bd[loc(w, g)] += val; }
+
+static void assemble_rhs(ws_t *w, double t1, double h) {
+  nm_coef k = newmark(h);
+  memset(w->bd, 0, w->nloc * sizeof(double));
+  double *y = w->tmp; /* a1 u0 + v0 */
+  for (size_t i = 0; i < w->n; i++) y[i] = k.a1 * w->u[i] + w->v[i];
+  if (w->active)
+    for (size_t i = 0; i < w->nm; i++)
+      rhs_add(w, i, k.a0 * w->u[i] + k.a2 * w->v[i] + k.a3 * w->a[i] +
+                        2.0 * w->zeta[i] * w->omega[i] * y[i]);
+  for (size_t i = 0; i < w->nv; i++) {
+    size_t gi = w->nm + i;
+    double s = w->Mv[i] * (k.a0 * w->u[gi] + k.a2 * w->v[gi] + k.a3 * w->a[gi]);
+    for (size_t j = 0; j < w->nv; j++) s += w->Cv[i * w->nv + j] * y[w->nm + j];
+    rhs_add(w, gi, s);
+  }
+  for (size_t c = 0; c < w->ncont; c++) {
+    const contact_t *C = &w->con[c];
+    const double *ph = w->phi + c * w->nm;
+    double x = C->x1, vc = contact_speed(w, C);
+    if (C->contact && w->active) /* static axle load on the bridge */
+      for (size_t i = 0; i < w->nm; i++) rhs_add(w, i, ph[i] * C->P);
+    if (C->dof == NONE) continue;
+    if (!C->contact) {
+      rhs_add(w, C->dof, C->P); /* the weight no longer carried by the tyre */
+      continue;
+    }
+    if (C->rigid) continue;
+    double r = road_r(w, x), rdot = vc * road_s(w, x);
+    double val = C->ct * B_dot(w, c, y) - (C->kt * r + C->ct * rdot);
+    rhs_add(w, C->dof, val);
+    if (w->active)
+      for (size_t i = 0; i < w->nm; i++) rhs_add(w, i, -ph[i] * val);
+  }
+  for (size_t f = 0; f < w->nfric; f++) {
+    const friction_t *F = &w->fr[f];
+    if (F->state == 0) continue;
+    double s = (double)F->state * F->Flim; /* force on DOFs: -h s Flim */
+    rhs_add(w, F->dof_a, -s);
+    rhs_add(w, F->dof_z, s);
+    if (F->dof_t != NONE) rhs_add(w, F->dof_t, s * F->coef_t);
+  }
+  for (size_t v = 0; v < w->nveh; v++) {
+    const vrun_t *R = &w->veh[v];
+    double Fb = braking_force(w, R, t1);
+    if (Fb == 0.0) continue;
+    for (size_t b = 0; b < R->in->vehicle.n_bodies; b++)
+      if (R->pitch_dof[b] != NONE) rhs_add(w, R->pitch_dof[b], Fb * R->brake_moment[b]);
+  }
+  size_t base = w->n - (w->active ? 0 : w->nm);
+  for (size_t r = 0; r < w->ncon; r++) {
+    size_t id = w->con_index[r];
+    double g = 0.0;
+    if (w->con_kind[r] == CON_TYRE) g = -road_r(w, w->con[id].x1);
+    else if (w->con_kind[r] == CON_STICK) g = w->fr[id].lock;
+    w->bd[base + r] = g;
+  }
+}
+
+/* ------------------------------------------------------------------ */
+/* one trial step                                                      */
+
+/* Dense LU with partial pivoting, row-major n x n, in place.  Written out
+ * rather than gsl_linalg_LU_decomp: for the 10-40 unknowns here GSL's
+ * column-by-column BLAS calls cost about twice the arithmetic (profiled in
+ * bench/bench_vbi.c).  Returns 1 on an exactly zero pivot (as GSL); the
+ * rows mix modal, mass, stiffness and constraint scales, so a relative
+ * threshold would be wrong, and near-singularity shows as a non-finite
+ * solution, which the caller checks. */
+static int lu_factor(double *A, size_t n, size_t *piv) {
+  for (size_t k = 0; k < n; k++) {
+    size_t p = k;
+    double best = fabs(A[k * n + k]);
+    for (size_t i = k + 1; i < n; i++)
+      if (fabs(A[i * n + k]) > best) {
+        best = fabs(A[i * n + k]);
+        p = i;
+      }
+    piv[k] = p;
+    if (!(best > 0.0)) return 1;
+    if (p != k)
+      for (size_t j = 0; j < n; j++) {
+        double t = A[k * n + j];
+        A[k * n + j] = A[p * n + j];
+        A[p * n + j] = t;
+      }
+    double inv = 1.0 / A[k * n + k];
+    for (size_t i = k + 1; i < n; i++) {
+      double l = A[i * n + k] * inv;
+      if (l == 0.0) continue; /* the matrix is sparse: skip empty rows */
+      A[i * n + k] = l;
+      const double *rk = A + k * n;
+      double *ri = A + i * n;
+      for (size_t j = k + 1; j < n; j++) ri[j] -= l * rk[j];
+    }
+  }
+  return 0;
+}
+
+static void lu_solve(const double *A, size_t n, const size_t *piv, const double *b,
+                     double *x) {
+  for (size_t i = 0; i < n; i++) x[i] = b[i];
+  for (size_t k = 0; k < n; k++) {
+    size_t p = piv[k];
+    if (p != k) {
+      double t = x[k];
+      x[k] = x[p];
+      x[p] = t;
+    }
+  }
+  for (size_t i = 0; i < n; i++) {
+    double s = x[i];
+    for (size_t j = 0; j < i; j++) s -= A[i * n + j] * x[j];
+    x[i] = s;
+  }
+  for (size_t i = n; i-- > 0;) {
+    double s = x[i];
+    for (size_t j = i + 1; j < n; j++) s -= A[i * n + j] * x[j];
+    x[i] = s / A[i * n + i];
+  }
+}
+
+static bd_status solve(ws_t *w, double t1, double h, bd_error *err) {
+  if (w->n == 0 || (!w->active && w->nv == 0)) { /* constant forces off the bridge */
+    w->nloc = 0;
+    w->ncon = 0;
+    for (size_t i = 0; i < w->n; i++) w->u1[i] = w->v1[i] = w->a1[i] = 0.0;
+    return BD_OK;
+  }
+  int reuse = w->factor_valid && w->factor_h == h && !any_contact_on_bridge(w);
+  if (!reuse) {
+    assemble_matrix(w, h);
+    if (lu_factor(w->Ad, w->nloc, w->piv))
+      return bd_error_set(err, BD_ERR_NUMERIC, "bd_vbi_run",
+                          "singular VBI system at t = %g s, h = %g s (a free body or a "
+                          "constraint that cannot hold)",
+                          t1, h);
+    w->factor_h = h;
+    /* the factorisation only stays valid while the matrix cannot change:
+     * no contact on the bridge (phi = 0) and no state switch */
+    w->factor_valid = !any_contact_on_bridge(w);
+  }
+  assemble_rhs(w, t1, h);
+  lu_solve(w->Ad, w->nloc, w->piv, w->bd, w->tmp2);
+  size_t off = w->active ? 0 : w->nm, nfree = w->n - off;
+  for (size_t i = 0; i < off; i++) w->u1[i] = 0.0;
+  for (size_t i = 0; i < nfree; i++) w->u1[off + i] = w->tmp2[i];
+  for (size_t r = 0; r < w->ncon; r++) w->lam[r] = w->tmp2[nfree + r];
+  nm_coef k = newmark(h);
+  for (size_t i = 0; i < w->n; i++) {
+    double du = w->u1[i] - w->u[i];
+    w->v1[i] = k.a1 * du - w->v[i];
+    w->a1[i] = k.a0 * du - k.a2 * w->v[i] - k.a3 * w->a[i];
+    if (!isfinite(w->u1[i])) {
+      return bd_error_set(err, BD_ERR_NUMERIC, "bd_vbi_run",
+                          "non-finite state at t = %g s, h = %g s", t1, h);
+    }
+  }
+  return BD_OK;
+}
+
+/* Trial forces and event functions. */
+static void trial_forces(ws_t *w) {
+  for (size_t c = 0; c < w->ncont; c++) {
+    contact_t *C = &w->con[c];
+    if (C->dof == NONE) {
+      C->F1 = C->P;
+      C->g1 = 1.0;
+      continue;
+    }
+    double x = C->x1, vc = contact_speed(w, C);
+    double D = B_dot(w, c, w->u1) + road_r(w, x);
+    C->D1 = D;
+    if (!C->contact) {
+      C->F1 = 0.0;
+      C->g1 = -(C->Ds + D); /* stays airborne while the tyre is not compressed */
+      continue;
+    }
+    if (C->rigid) {
+      C->F1 = C->P; /* + multiplier, below */
+    } else {
+      double Dd = B_dot(w, c, w->v1) + D_dot(w, c, vc, w->u1) + vc * road_s(w, x);
+      C->F1 = C->P + C->kt * D + C->ct * Dd;
+    }
+  }
+  for (size_t r = 0; r < w->ncon; r++) {
+    size_t id = w->con_index[r];
+    if (w->con_kind[r] == CON_TYRE) w->con[id].F1 += w->lam[r];
+    else if (w->con_kind[r] == CON_STICK) w->fr[id].force1 = w->lam[r];
+  }
+  for (size_t c = 0; c < w->ncont; c++)
+    if (w->con[c].dof != NONE && w->con[c].contact) w->con[c].g1 = w->con[c].F1;
+  for (size_t f = 0; f < w->nfric; f++) {
+    friction_t *F = &w->fr[f];
+    if (F->state == 0) {
+      F->g1 = F->Flim - fabs(F->force1);
+    } else {
+      /* sliding velocity at the trial end from the quadratic through the
+       * last three states (variable-step BDF2 derivative): massless axles
+       * have no velocity state (their Newmark velocities jump at each kink),
+       * and the step-average velocity would place the reversal late */
+      double d1 = fr_delta(F, w->u1), d0 = fr_delta(F, w->u), h1 = w->h_trial;
+      double vel = (d1 - d0) / h1;
+      if (!isnan(F->t_prev)) {
+        double h0 = w->t_trial0 - F->t_prev;
+        if (h0 > 0.0)
+          vel = d1 * (2.0 * h1 + h0) / (h1 * (h1 + h0)) - d0 * (h1 + h0) / (h1 * h0) +
+                F->d_prev * h1 / (h0 * (h1 + h0));
+      }
+      F->force1 = (double)F->state * F->Flim;
+      F->g1 = (double)F->state * vel;
+    }
+  }
+}
+
+/* Mass of global DOF i [kg or kg m^2]; bridge modes have unit modal mass. */
+static double dof_mass(const ws_t *w, size_t i) { return i < w->nm ? 1.0 : w->Mv[i - w->nm]; }
+
+/* A constraint g.u = c(t) that starts to act (a slider locks, a rigid tyre
+ * lands) must also hold for the rates: project the Newmark velocity and
+ * acceleration onto g.v = rate, g.a = 0.  If g touches a massless DOF only
+ * that DOF is corrected (it carries no momentum); otherwise the correction is
+ * mass-weighted, M^-1 g (g^T M^-1 g)^-1 (the momentum-conserving plastic
+ * impact).  Without it the trapezoidal rule carries the velocity mismatch as
+ * an undamped +-v oscillation, which the next event amplifies. */
+static void project_rates(ws_t *w, const double *g, double rate) {
+  size_t jm = NONE;
+  for (size_t i = 0; i < w->n; i++)
+    if (g[i] != 0.0 && dof_mass(w, i) <= 0.0) {
+      jm = i;
+      break;
+    }
+  double gv = -rate, ga = 0.0, gwg = 0.0;
+  for (size_t i = 0; i < w->n; i++) {
+    gv += g[i] * w->v[i];
+    ga += g[i] * w->a[i];
+    if (jm == NONE && g[i] != 0.0) gwg += g[i] * g[i] / dof_mass(w, i);
+  }
+  if (jm != NONE) {
+    w->v[jm] -= gv / g[jm];
+    w->a[jm] -= ga / g[jm];
+    return;
+  }
+  if (!(gwg > 0.0)) return;
+  for (size_t i = 0; i < w->n; i++)
+    if (g[i] != 0.0) {
+      double c = g[i] / dof_mass(w, i) / gwg;
+      w->v[i] -= c * gv;
+      w->a[i] -= c * ga;
+    }
+}
+
+/* The constraint vector of a rigid tyre at its accepted position and the
+ * rate of its ground, or of a friction slider. */
+static void lock_rates_contact(ws_t *w, size_t c) {
+  contact_t *C = &w->con[c];
+  double *g = w->tmp, *ph = w->scratch, *dp = w->scratch + w->nm, rate = 0.0;
+  for (size_t i = 0; i < w->n; i++) g[i] = 0.0;
+  g[C->dof] = 1.0;
+  if (w->active && on_bridge(w, C->x)) {
+    bd_modes_eval(w->m, C->x, ph, dp, NULL);
+    double vc = contact_speed(w, C);
+    for (size_t i = 0; i < w->nm; i++) {
+      g[i] = -ph[i];
+      rate += vc * dp[i] * w->u[i]; /* convective ground rate */
+    }
+  }
+  rate -= contact_speed(w, C) * road_s(w, C->x);
+  project_rates(w, g, rate);
+}
+
+static void lock_rates_friction(ws_t *w, const friction_t *F) {
+  double *g = w->tmp;
+  for (size_t i = 0; i < w->n; i++) g[i] = 0.0;
+  g[F->dof_a] = 1.0;
+  g[F->dof_z] = -1.0;
+  if (F->dof_t != NONE) g[F->dof_t] = -F->coef_t;
+  project_rates(w, g, 0.0);
+}
+
+/* Switch the state of event e (contacts first, then frictions) at the
+ * accepted state. */
+static void switch_event(ws_t *w, size_t e, double t, bd_vbi_result *out) {
+  if (e < w->ncont) {
+    contact_t *C = &w->con[e];
+    if (C->contact) {
+      C->contact = 0;
+      C->F = 0.0;
+      if (out->n_contact_loss < BD_VBI_MAX_EVENTS) {
+        bd_vbi_event *ev = &out->contact_loss[out->n_contact_loss];
+        ev->t = t;
+        ev->x = C->x;
+        ev->vehicle = C->veh;
+        ev->axle = C->axle;
+      }
+      out->n_contact_loss++;
+    } else {
+      C->contact = 1;
+      if (C->rigid) lock_rates_contact(w, e);
+    }
+    C->g0 = 0.0;
+    C->locked = 1;
+  } else {
+    friction_t *F = &w->fr[e - w->ncont];
+    if (F->state == 0) {
+      F->state = F->force >= 0.0 ? 1 : -1;
+      F->t_prev = NAN; /* the kink: no smooth history in the new regime */
+    } else {
+      F->force = (double)F->state * F->Flim;
+      F->state = 0;
+      F->lock = fr_delta(F, w->u);
+      lock_rates_friction(w, F);
+    }
+    F->g0 = 0.0;
+    F->locked = 1;
+    out->n_slip_changes++;
+  }
+  w->factor_valid = 0;
+}
+
+static size_t n_events(const ws_t *w) { return w->ncont + w->nfric; }
+
+static void event_g(const ws_t *w, size_t e, double *g0, double *g1, int *locked) {
+  if (e < w->ncont) {
+    *g0 = w->con[e].g0;
+    *g1 = w->con[e].g1;
+    *locked = w->con[e].locked || w->con[e].dof == NONE;
+  } else {
+    const friction_t *F = &w->fr[e - w->ncont];
+    *g0 = F->g0;
+    *g1 = F->g1;
+    *locked = F->locked;
+  }
+}
+
+static void accept(ws_t *w) {
+  double *t;
+  t = w->u; w->u = w->u1; w->u1 = t;
+  t = w->v; w->v = w->v1; w->v1 = t;
+  t = w->a; w->a = w->a1; w->a1 = t;
+  for (size_t k = 0; k < w->nveh; k++) {
+    vrun_t *R = &w->veh[k];
+    R->x = R->x1;
+    R->v = R->v1;
+    R->t_brake = R->t_brake1;
+    R->stopped = R->stopped1;
+  }
+  for (size_t c = 0; c < w->ncont; c++) {
+    contact_t *C = &w->con[c];
+    C->x = C->x1;
+    C->F = C->F1;
+    C->D = C->D1;
+    C->g0 = C->g1;
+  }
+  for (size_t f = 0; f < w->nfric; f++) {
+    friction_t *F = &w->fr[f];
+    F->force = F->force1;
+    F->g0 = F->g1;
+    F->t_prev = w->t_trial0;
+    F->d_prev = fr_delta(F, w->u1); /* u1 now holds the old state */
+  }
+}
+
+static bd_status trial(ws_t *w, double t, double h, bd_error *err) {
+  w->h_trial = h;
+  w->t_trial0 = t;
+  kinematics_trial(w, t, h);
+  contacts_trial(w);
+  bd_status st = solve(w, t + h, h, err);
+  if (st) return st;
+  trial_forces(w);
+  return BD_OK;
+}
+
+/* Advance by h_full with event location; every sub-step is passed to the
+ * sink (responses, history).  *t is advanced. */
+bd_status bd_vbi_step_advance(ws_t *w, double *t, double h_full, bd_vbi_result *out,
+                              bd_vbi_sink *sink, bd_error *err) {
+  double remaining = h_full, tol = w->p->event_tolerance * h_full;
+  while (remaining > tol) {
+    double h = remaining;
+    size_t target = NONE;
+    for (size_t e = 0; e < n_events(w); e++) {
+      if (e < w->ncont) w->con[e].locked = 0;
+      else w->fr[e - w->ncont].locked = 0;
+    }
+    size_t it = 0;
+    for (;;) {
+      bd_status st = trial(w, *t, h, err);
+      if (st) return st;
+      double th_min = 2.0;
+      size_t e_min = NONE;
+      for (size_t e = 0; e < n_events(w); e++) {
+        double g0, g1;
+        int locked;
+        event_g(w, e, &g0, &g1, &locked);
+        if (locked || !(g1 < 0.0)) continue;
+        /* the cut lands on the interpolated zero; refine (regula falsi)
+         * until the residual is below 1e-6 of the event function's start
+         * value */
+        if (e == target && -g1 <= 1e-6 * g0) continue;
+        double th = g0 > 0.0 ? g0 / (g0 - g1) : 0.0;
+        if (th < th_min) {
+          th_min = th;
+          e_min = e;
+        }
+      }
+      if (e_min == NONE || ++it > w->p->max_event_iterations) {
+        if (e_min != NONE) out->n_chatter++;
+        break;
+      }
+      if (th_min * h <= tol) { /* at the start of the step: switch now */
+        switch_event(w, e_min, *t, out);
+        continue;
+      }
+      h *= th_min;
+      target = e_min;
+      w->factor_valid = 0;
+    }
+    accept(w);
+    *t += h;
+    remaining -= h;
+    out->steps++;
+    bd_vbi_sink_accept(w, sink, *t);
+    if (target != NONE) {
+      out->event_cuts++;
+      switch_event(w, target, *t, out);
+    }
+    if (h != h_full) w->factor_valid = 0; /* next sub-step has another h */
+  }
+  return BD_OK;
+}
+
+/* ------------------------------------------------------------------ */
+/* initial state: static equilibrium on the road, with the prescribed
+ * initial bounce of the first bodies                                   */
+
+bd_status bd_vbi_step_initial(ws_t *w, bd_vbi_result *out, bd_error *err) {
+  /* a static solve: Newmark matrix with M = C = 0, i.e. K only; achieved by
+   * assembling with h -> infinity is not possible (a0 = 0 exactly), so do
+   * it by hand: K + constraints + bounce constraints */
+  w->active = 0;
+  kinematics_trial(w, 0.0, 0.0);
+  contacts_trial(w);
+  for (size_t f = 0; f < w->nfric; f++) w->fr[f].state = 1; /* free (slider ignored) */
+  size_t nfree = w->nv;
+  /* constraint list as assemble_matrix would build, plus bounce rows */
+  double save_lim[BD_VBI_MAX_CONTACTS];
+  for (size_t f = 0; f < w->nfric; f++) {
+    save_lim[f] = w->fr[f].Flim;
+    w->fr[f].Flim = 0.0; /* no friction force in the static solve */
+  }
+  assemble_matrix(w, HUGE_VAL); /* a0 = a1 = 0 for h = inf */
+  size_t nb = 0, bounce_dof[BD_VBI_MAX_VEHICLES];
+  double bounce_val[BD_VBI_MAX_VEHICLES];
+  for (size_t k = 0; k < w->nveh; k++) {
+    const bd_vbi_vehicle *in = w->veh[k].in;
+    if (in->initial_bounce == 0.0 || in->vehicle.n_bodies == 0) continue;
+    double wv = bd_vehicle_bounce_omega(&in->vehicle, 0);
+    bounce_dof[nb] = w->veh[k].dof0 + bd_vbi_dof_body(&in->vehicle, 0);
+    bounce_val[nb++] = in->initial_bounce * BD_VEHICLE_GRAVITY / (wv * wv); /* down + */
+  }
+  if (nb > 0) { /* grow the system by nb rows/cols */
+    size_t n0 = w->nloc, n1 = n0 + nb;
+    for (size_t i = n0; i-- > 0;)
+      for (size_t j = n0; j-- > 0;) w->Ad[i * n1 + j] = w->Ad[i * n0 + j];
+    for (size_t i = 0; i < n1; i++)
+      for (size_t j = 0; j < n1; j++)
+        if (i >= n0 || j >= n0) w->Ad[i * n1 + j] = 0.0;
+    for (size_t r = 0; r < nb; r++) {
+      size_t l = bounce_dof[r] - w->nm;
+      w->Ad[(n0 + r) * n1 + l] = 1.0;
+      w->Ad[l * n1 + n0 + r] = 1.0;
+    }
+    w->nloc = n1;
+  }
+  /* right-hand side: road offsets under the tyres */
+  memset(w->bd, 0, w->nloc * sizeof(double));
+  for (size_t c = 0; c < w->ncont; c++) {
+    const contact_t *C = &w->con[c];
+    if (C->dof == NONE || C->rigid) continue;
+    w->bd[C->dof - w->nm] -= C->kt * road_r(w, C->x1);
+  }
+  for (size_t r = 0; r < w->ncon; r++)
+    if (w->con_kind[r] == CON_TYRE) w->bd[nfree + r] = -road_r(w, w->con[w->con_index[r]].x1);
+  for (size_t r = 0; r < nb; r++) w->bd[nfree + w->ncon + r] = bounce_val[r];
+  if (w->nloc == 0) { /* constant forces only: nothing to solve */
+    w->factor_valid = 0;
+    for (size_t c = 0; c < w->ncont; c++) {
+      w->con[c].x = w->con[c].x1;
+      w->con[c].F = w->con[c].P;
+    }
+    return BD_OK;
+  }
+  if (lu_factor(w->Ad, w->nloc, w->piv))
+    return bd_error_set(err, BD_ERR_NUMERIC, "bd_vbi_run",
+                        "singular static system of the vehicle(s) at t = 0 s (a body "
+                        "without support?)");
+  lu_solve(w->Ad, w->nloc, w->piv, w->bd, w->tmp2);
+  for (size_t i = 0; i < w->n; i++) w->u[i] = w->v[i] = w->a[i] = 0.0;
+  for (size_t i = 0; i < nfree; i++) w->u[w->nm + i] = w->tmp2[i];
+  for (size_t r = 0; r < nb; r++) { /* released: m a = -reaction */
+    size_t d = bounce_dof[r];
+    double m = w->Mv[d - w->nm];
+    if (m > 0.0) w->a[d] = -w->tmp2[nfree + w->ncon + r] / m;
+  }
+  for (size_t f = 0; f < w->nfric; f++) {
+    friction_t *F = &w->fr[f];
+    F->Flim = save_lim[f];
+    F->state = 0;
+    F->lock = fr_delta(F, w->u);
+    F->force = 0.0;
+    F->g0 = F->Flim;
+    F->t_prev = NAN;
+  }
+  /* accepted contact forces */
+  for (size_t c = 0; c < w->ncont; c++) {
+    contact_t *C = &w->con[c];
+    C->x = C->x1;
+    if (C->dof == NONE) {
+      C->F = C->P;
+      continue;
+    }
+    C->D = B_dot(w, c, w->u) + road_r(w, C->x);
+    C->F = C->P + (C->rigid ? 0.0 : C->kt * C->D);
+    C->g0 = C->F;
+  }
+  for (size_t r = 0; r < w->ncon; r++)
+    if (w->con_kind[r] == CON_TYRE) {
+      contact_t *C = &w->con[w->con_index[r]];
+      C->F += w->tmp2[nfree + r];
+      C->g0 = C->F;
+    }
+  /* an initial bounce beyond |A_v| = 1 can leave a tyre in tension at t = 0:
+   * that wheel starts airborne (a contact loss at t = 0) */
+  for (size_t c = 0; c < w->ncont; c++)
+    if (w->con[c].dof != NONE && w->con[c].F < 0.0) switch_event(w, c, 0.0, out);
+  w->factor_valid = 0;
+  return BD_OK;
+}
+
+/* ------------------------------------------------------------------ */
+/* the run                                                             */
+
