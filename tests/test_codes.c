@@ -117,6 +117,11 @@ static void test_loaded_length(void) {
   if (!compare(&in)) return;
   bd_test_abs(value_of("aasho.impact", "shear"), 50.0 / (20.0 / FT + 125.0), EXACT,
               "aasho.impact shear with loaded length 20 m");
+  /* an explicit loaded length for positive moment overrides the span */
+  in.L_moment = 100.0 * FT;
+  if (!compare(&in)) return;
+  bd_test_abs(value_of("aasho.impact", "positive moment"), 0.2222, PRINTED4,
+              "aasho.impact explicit L_moment = 100 ft");
   check_finite("2-span");
 }
 
@@ -380,6 +385,31 @@ static void test_negative(void) {
   expect_input_error(&in, "bd_codes_input.extra", "NaN method row");
   bd_codes_input_default(&in);
   expect_input_error(&in, "bd_codes_input", "no spans");
+  one_span(&in, 30.0);
+  in.L_moment = (double)NAN;
+  expect_input_error(&in, "bd_codes_input.L_moment", "NaN loaded length for moment");
+  one_span(&in, 30.0);
+  in.L_shear = -1.0;
+  expect_input_error(&in, "bd_codes_input.L_shear", "negative loaded length for shear");
+  one_span(&in, 30.0);
+  in.has_joint_distance = 1;
+  in.joint_distance = (double)NAN;
+  expect_input_error(&in, "bd_codes_input.joint_distance", "NaN joint distance");
+  one_span(&in, 30.0);
+  in.buried = 1;
+  in.cover_depth = -0.5;
+  expect_input_error(&in, "bd_codes_input.cover_depth", "negative cover");
+  one_span(&in, 30.0);
+  in.has_daf = 1;
+  in.daf_char = 0.0;
+  expect_input_error(&in, "bd_codes_input.daf_char", "zero DAF");
+  one_span(&in, 30.0);
+  in.has_daf_mean = 1;
+  in.daf_mean = (double)INFINITY;
+  expect_input_error(&in, "bd_codes_input.daf_mean", "infinite mean DAF");
+  one_span(&in, 30.0);
+  in.n_extra = BD_CODES_MAX_EXTRA + 1;
+  expect_input_error(&in, "bd_codes_input.n_extra", "too many method rows");
 }
 
 int main(void) {

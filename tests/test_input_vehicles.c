@@ -169,6 +169,28 @@ static void test_examples(void) {
     bd_test_rel(model.road.measured_x[0], -30.0, tol, "measured example: first x -30 m");
   }
   bd_error_init(&err);
+  if (bd_input_load("examples/humar1993-sprung-mass.json", &model, &err) == BD_OK) {
+    /* seed 001 Table 1 (3 digits): kappa = m_v / (m L) = 0.372, f_b = 4.42 Hz, and
+     * phi = f_v / f_b = 0.62; f_b of a simple span: (pi / 2 L^2) sqrt(EI / m) */
+    double L = model.bridge.span[0], mb = model.bridge.segment[0].mass;
+    double mv = model.vehicles[0].vehicle.body[0].mass;
+    double fb = pi / (2 * L * L) * sqrt(model.bridge.segment[0].EI / mb);
+    double fv = model.vehicles[0].vehicle.suspension[0].stiffness / mv;
+    fv = sqrt(fv) / (2 * pi);
+    bd_test_rel(mv / (mb * L), 0.372, 2e-3, "humar example: kappa 0.372 (seed 001 Table 1)");
+    bd_test_rel(fb, 4.42, 1e-3, "humar example: f_b 4.42 Hz (seed 001 Table 1)");
+    bd_test_rel(fv / fb, 0.62, 5e-3, "humar example: phi 0.62 (seed 001 Table 1)");
+    bd_test_rel(mb * L * g, 322 * kip, 1e-3, "humar example: bridge weight 322 kip");
+  }
+  bd_error_init(&err);
+  if (bd_input_load("examples/gupta1980-ramp.json", &model, &err) == BD_OK) {
+    bd_test_int((long)model.road.n_features, 1, "gupta ramp example: one ramp");
+    bd_test_rel(model.road.feature[0].height, 0.02743, tol, "gupta ramp example: g* 27.43 mm");
+    bd_test_abs(model.road.feature[0].position, 0.0, 0, "gupta ramp example: top at entry");
+    bd_test_rel(model.speeds.v[0], 20 * 0.3048, tol, "gupta ramp example: 20 ft/s");
+    bd_test_rel(model.speeds.v[model.speeds.n - 1], 50 * 0.3048, tol, "gupta: 50 ft/s");
+  }
+  bd_error_init(&err);
   if (bd_input_load("examples/truck5-slab15-iso-a.json", &model, &err) == BD_OK) {
     bd_test_int(model.road.params.iso_class, 'A', "iso-a example: class A");
     bd_test_int((long)model.road.n_profiles, 15, "iso-a example: 15 profiles");
@@ -617,6 +639,9 @@ static void test_road_errors(void) {
             "tests/data/input/x.json", "$.road.measured",
             "profile-header.csv:1: expected the header \"x_m,r_m\" or \"x_m,r_mm\", got \"x,r\"",
             "CSV header without units");
+  bad_named("'vehicle':" FORCES ",'road':{'measured':'profile-long.csv'}",
+            "tests/data/input/x.json", "$.road.measured",
+            "profile-long.csv:3: line longer than 510 characters", "CSV line too long");
   bad_named("'vehicle':" FORCES ",'road':{'measured':'nothing.csv'}", "tests/data/input/x.json",
             "$.road.measured", "cannot open tests/data/input/nothing.csv", "CSV missing");
   bad("'vehicle':" FORCES ",'road':{'measured':3}", "$.road.measured",

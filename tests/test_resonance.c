@@ -252,6 +252,26 @@ static void test_negative(void) {
   in.n_spans = 0;
   expect_error(&in, P, NP, BD_ERR_INPUT, "bd_resonance_input.span", "no spans");
   base_input(&in);
+  in.axle_spacing[0] = 0.0;
+  expect_error(&in, P, NP, BD_ERR_INPUT, "bd_resonance_input.axle_spacing", "zero axle spacing");
+  base_input(&in);
+  in.n_critical = 1;
+  in.critical_speed[0] = (double)NAN;
+  expect_error(&in, P, NP, BD_ERR_INPUT, "bd_resonance_input.critical_speed", "NaN critical speed");
+  base_input(&in);
+  in.has_accel = 1;
+  in.accel_peak = -0.1;
+  expect_error(&in, P, NP, BD_ERR_INPUT, "bd_resonance_input.accel_peak", "negative acceleration");
+  base_input(&in);
+  in.alpha_peak = 0.0;
+  expect_error(&in, P, NP, BD_ERR_INPUT, "bd_resonance_input.alpha_peak", "zero alpha");
+  base_input(&in);
+  in.margin = -0.1;
+  expect_error(&in, P, NP, BD_ERR_INPUT, "bd_resonance_input.margin", "negative margin");
+  base_input(&in);
+  in.n_features = BD_RES_MAX_FEATURES + 1;
+  expect_error(&in, P, NP, BD_ERR_INPUT, "bd_resonance_input.feature", "too many features");
+  base_input(&in);
   expect_error(&in, P, 0, BD_ERR_RULES, "resonance.vehicle-bands", "bands missing from rules");
   const bd_provision *only_bands[1] = {NULL};
   for (size_t i = 0; i < NP; i++)

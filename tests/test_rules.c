@@ -121,6 +121,18 @@ static void test_others(void) {
   bd_test_abs(param("bs5400.builtin", "ha_heaviest_axle_impact"), 0.25, 0, "bs5400.builtin HA 25%%");
 }
 
+/* rules/codes/resonance-bands.json (research findings used by the resonance
+ * check, tests/test_resonance.c exercises them in use). */
+static void test_resonance_rules(void) {
+  bd_test_abs(param("resonance.vehicle-bands", "body_bounce_max_hz"), 4.5, 0, "resonance.vehicle-bands body bounce up to 4.5 Hz");
+  bd_test_abs(param("resonance.near-margin", "margin"), 0.15, 0, "resonance.near-margin 15%%");
+  bd_test_abs(param("resonance.pulsating-force", "live_load_fraction"), 0.03, 0, "resonance.pulsating-force 3%% of the live load");
+  bd_test_abs(param("resonance.divine-short", "L_max_m"), 15, 0, "resonance.divine-short 8-15 m");
+  bd_test_abs(param("resonance.divine-short-medium", "f_max_hz"), 8, 0, "resonance.divine-short-medium 4-8 Hz");
+  bd_test_abs(param("resonance.divine-medium", "L_max_m"), 100, 0, "resonance.divine-medium 30-100 m");
+  bd_test_abs(param("resonance.divine-long", "L_min_m"), 100, 0, "resonance.divine-long over 100 m");
+}
+
 static void expect_rules_error(const char *text, const char *path_part, const char *what) {
   bd_rules *r = bd_rules_alloc();
   bd_error err;
@@ -186,6 +198,7 @@ int main(void) {
   test_lrfd();
   test_eurocode();
   test_others();
+  test_resonance_rules();
   test_negative();
   test_ids_covered();
   bd_rules_free(r);

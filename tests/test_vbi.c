@@ -734,6 +734,61 @@ static void test_platoon_and_braking(void) {
   }
 }
 
+/* ---- static reference along trajectories (meeting traffic) ---------- */
+
+static void test_meeting(void) {
+  bridge_t b = make_bridge(20.0, 5000.0, 4.0, 0.02, 3);
+  bd_error err;
+  bd_error_init(&err);
+  double F = 100e3, o = 0.0;
+  bd_vehicle fv;
+  bd_vehicle_forces(&F, &o, 1, &fv, &err);
+  /* two equal forces meeting at midspan: the static reference is both at
+   * L/2 together, M = 2 F L / 4 (exact); sampled at steps of v dt = 1 cm
+   * around a peak with zero slope: 1e-4 */
+  bd_vbi_vehicle v[2] = {bd_vbi_vehicle_default(&fv), bd_vbi_vehicle_default(&fv)};
+  v[0].speed = v[1].speed = 20.0;
+  v[0].start_x = -5.0;
+  v[1].start_x = 25.0;
+  v[1].direction = -1;
+  bd_vbi_params p = bd_vbi_params_default();
+  p.dt = 5e-4;
+  bd_vbi_result res;
+  if (run(&b, NULL, v, 2, &p, NULL, NULL, &res)) {
+    bd_test_rel(res.daf.static_max_moment, 2.0 * F * 20.0 / 4.0, 1e-4,
+                "meeting traffic: static reference = both forces at midspan");
+    bd_test_rel(res.daf.x_static_moment, 10.0, 1e-9, "at midspan");
+    bd_test(res.daf.daf_moment > 0.9 && res.daf.daf_moment < 1.5, "meeting DAF %.4f plausible",
+            res.daf.daf_moment);
+  }
+  /* a platoon forced onto the trajectory path (braking flag with zero
+   * force) gives the platoon's DAF (bd_response_daf's exact extremes vs the
+   * sampled trajectory maxima: 1e-3) */
+  bd_vehicle tw;
+  bd_vehicle_two_axle(20000.0, 2.5, 0.02, 4.0, 0.5, 0.5, &tw, &err);
+  bd_vbi_vehicle u[2] = {bd_vbi_vehicle_default(&tw), bd_vbi_vehicle_default(&tw)};
+  u[0].speed = u[1].speed = 20.0;
+  u[0].start_x = 0.0;
+  u[1].headway = 9.0037; /* off the grid: the sampled maximum differs slightly */
+  bd_vbi_params q = bd_vbi_params_default();
+  q.steps_per_crossing = 2000;
+  bd_vbi_result r1, r2;
+  int ok = run(&b, NULL, u, 2, &q, NULL, NULL, &r1);
+  u[1].braking = 1;
+  u[1].brake_ratio = 0.0;
+  u[1].brake_x = 1e9;
+  ok &= run(&b, NULL, u, 2, &q, NULL, NULL, &r2);
+  if (ok) {
+    bd_test_rel(r2.daf.static_max_moment, r1.daf.static_max_moment, 1e-3,
+                "trajectory static reference = platoon extreme");
+    printf("  platoon x* %.3f m DAmF %.5f FDAmF %.5f; trajectory x* %.3f m DAmF %.5f FDAmF %.5f\n",
+           r1.daf.x_static_moment, r1.daf.daf_moment, r1.daf.fdaf_moment,
+           r2.daf.x_static_moment, r2.daf.daf_moment, r2.daf.fdaf_moment);
+    bd_test_rel(r2.daf.daf_moment, r1.daf.daf_moment, 1e-3, "and the same DAmF");
+  }
+  free_bridge(&b);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   test_moving_force_limit();
@@ -745,6 +800,7 @@ int main(void) {
   test_direction_and_errors();
   test_convergence();
   test_platoon_and_braking();
+  test_meeting();
   test_trends();
   return bd_test_summary();
 }

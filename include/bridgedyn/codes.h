@@ -92,6 +92,8 @@ typedef struct {
   size_t n_spans;
   double span[BD_CODES_MAX_SPANS]; /* span lengths [m], > 0 */
   size_t ref_span;      /* span the simulated DAF refers to (0-based) [-] */
+  double L_moment;      /* loaded length for positive moment [m]; 0: the reference
+                           span (rule aasho.loaded-length) */
   double L_shear;       /* loaded length for shear, point to far reaction [m];
                            0: the whole reference span (shear at the support) */
   double f1;            /* first flexural frequency [Hz]; 0: unknown */

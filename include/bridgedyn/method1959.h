@@ -95,8 +95,10 @@ typedef struct {
   double heavy_fraction;           /* share of heavy (design) trucks [-]: 0.05 */
   double light_weight_fraction;    /* light truck weight / heavy truck weight [-] */
   int count_at_least;              /* 0: P(exactly k heavy), 1: P(at least k) */
-  /* method-1959.absorption: reduction [-] of the vehicle-oscillation effect
-   * vs span (var_scale converts m to the function's unit) */
+  /* method-1959.absorption: function "reduction" [-] of the
+   * vehicle-oscillation effect vs span (in the function's unit, ft; its
+   * var_scale is the SI value of that unit; evaluate with
+   * bd_method1959_absorption) */
   bd_function absorption;
   /* method-1959.loading (H20-S16 = HS20-44) */
   double axle_load;                /* the single axle of r(L) [N] */

@@ -62,9 +62,15 @@
  * a viscous damper on such a DOF (first-order behaviour) a kink in the
  * input leaves an undamped (-1)^n ripple in its velocity: give such axles a
  * small mass.  Horizontal dynamics: only the braking law above.  The lane
- * index does not move the load across the deck (planar beam).  All vehicles
- * of one crossing travel the same way (the static reference is their
- * platoon at the start positions).
+ * index does not move the load across the deck (planar beam).
+ *
+ * Static reference of the DAF (bd_daf, response.h definitions): one vehicle,
+ * or a group travelling the same way at one speed without braking: the
+ * exact static extremes of the platoon at its start spacing
+ * (bd_response_daf); any other group (meeting traffic, different speeds,
+ * braking in a group): the exact static response of the static axle loads
+ * along the actual trajectories, tracked at every section (vbi_static.c);
+ * for a platoon both are the same.
  *
  * Time step (bd_vbi_params, defaults documented there): the smallest of
  * crossing time / steps_per_crossing, bridge_mode_fraction x the period of
@@ -209,8 +215,8 @@ double bd_vbi_time_step(const bd_modes *m, const bd_vbi_vehicle *veh, size_t n_v
 /* One crossing.  modes/resp: the bridge (resp is reset and filled); both
  * NULL = rigid ground.  road NULL = flat.  hist may be NULL.
  * Errors: BD_ERR_INPUT (where "vbi.vehicles[k]..."): bad vehicle, speed,
- * direction, a start position with an axle already on the bridge, mixed
- * directions; BD_ERR_NUMERIC: singular system or non-finite state (message
+ * direction, a start position with an axle already on the bridge;
+ * BD_ERR_NUMERIC: singular system or non-finite state (message
  * with t and dt); BD_ERR_NOMEM. */
 bd_status bd_vbi_run(const bd_modes *m, bd_response *resp, const bd_road *road,
                      const bd_vbi_vehicle *veh, size_t n_veh,

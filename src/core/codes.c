@@ -204,7 +204,8 @@ static void row_aasho_L(ctx *c, bd_codes_effect effect, double L, const char *wh
 static void rows_aasho(ctx *c) {
   const bd_codes_input *in = c->in;
   size_t k = in->ref_span;
-  row_aasho_L(c, BD_CODES_EFFECT_MOMENT_POS, in->span[k], "positive moment");
+  double Lm = in->L_moment > 0.0 ? in->L_moment : in->span[k];
+  row_aasho_L(c, BD_CODES_EFFECT_MOMENT_POS, Lm, "positive moment");
   /* negative moment at each interior support adjacent to the reference span */
   for (size_t s = k; s <= k + 1; s++) {
     if (s == 0 || s >= in->n_spans) continue;
@@ -382,7 +383,7 @@ static const char *effect_name(bd_codes_effect e) {
 
 static void classify(const bd_codes_input *in, bd_codes_row *r) {
   r->cover = BD_CODES_NOT_COMPARABLE;
-  if (r->scope != BD_CODES_SCOPE_METHOD) note_add(r, "%s", scope_note(r->scope));
+  note_add(r, "%s", scope_note(r->scope));
   if (!r->applicable || !r->has_factor) return;
   if (r->scope == BD_CODES_SCOPE_LOCAL || r->scope == BD_CODES_SCOPE_STATEMENT) return;
   if (r->scope == BD_CODES_SCOPE_METHOD && !r->like_for_like) {
@@ -400,6 +401,9 @@ static void classify(const bd_codes_input *in, bd_codes_row *r) {
     return;
   }
   r->daf_compared = fatigue ? in->daf_mean : in->daf_char;
+  note_add(r, "compared with the %s simulated DAF %.3f",
+           fatigue ? "mean" : (in->daf_label[0] ? in->daf_label : "characteristic"),
+           r->daf_compared);
   r->margin = r->factor - r->daf_compared;
   r->has_margin = 1;
   r->cover = r->margin >= 0.0 ? BD_CODES_COVERED : BD_CODES_NOT_COVERED;
@@ -446,6 +450,9 @@ static bd_status check_input(const bd_codes_input *in, bd_error *err) {
   if (in->ref_span >= in->n_spans)
     return bd_error_set(err, BD_ERR_INPUT, "bd_codes_input.ref_span",
                         "must be < n_spans = %zu, got %zu", in->n_spans, in->ref_span);
+  if (!(in->L_moment >= 0.0) || !isfinite(in->L_moment))
+    return bd_error_set(err, BD_ERR_INPUT, "bd_codes_input.L_moment", "must be >= 0 m, got %g m",
+                        in->L_moment);
   if (!(in->L_shear >= 0.0) || !isfinite(in->L_shear))
     return bd_error_set(err, BD_ERR_INPUT, "bd_codes_input.L_shear", "must be >= 0 m, got %g m",
                         in->L_shear);

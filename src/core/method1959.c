@@ -22,6 +22,7 @@
 #include <string.h>
 
 #include <gsl/gsl_cdf.h>
+#include <gsl/gsl_math.h>
 #include <gsl/gsl_randist.h>
 
 #include "bridgedyn/bridge.h"
@@ -77,9 +78,8 @@ static bd_function default_absorption(void) {
   snprintf(f.out_unit, sizeof f.out_unit, "1");
   f.var_scale = M1959_FT;
   f.out_scale = 1.0;
-  f.has_min = f.has_max = 1;
-  f.y_min = 0.0;
-  f.y_max = 1.0;
+  /* No clamp: a table value outside [0, 1] is an error of the rules file
+   * (check_absorption), not something to hide. */
   f.n_pieces = 3;
   bd_piece *t = &f.piece[0];
   t->form = BD_PIECE_TABLE;
@@ -161,12 +161,18 @@ static const char *range_text(value_range r) {
   return "valid";
 }
 
+/* dst = a + "." + b (truncated silently: `where` strings are for messages). */
+static void join(char *dst, size_t size, const char *a, const char *b) {
+  int w = snprintf(dst, size, "%s.%s", a, b);
+  if (w < 0 || (size_t)w >= size) dst[size - 1] = '\0';
+}
+
 /* One checked value; `prefix` + "." + name is the error's where. */
 static bd_status check_value(double v, value_range r, const char *prefix,
                              const char *name, const char *unit, bd_error *err) {
   if (in_range(v, r)) return BD_OK;
   char where[BD_ERROR_WHERE_MAX];
-  snprintf(where, sizeof where, "%s.%s", prefix, name);
+  join(where, sizeof where, prefix, name);
   return bd_error_set(err, BD_ERR_RULES, where, "must be %s, got %g%s%s",
                       range_text(r), v, unit[0] ? " " : "", unit);
 }
@@ -176,7 +182,7 @@ static bd_status check_count(double v, double lo, double hi, const char *prefix,
                              const char *name, bd_error *err) {
   if (isfinite(v) && v == floor(v) && v >= lo && v <= hi) return BD_OK;
   char where[BD_ERROR_WHERE_MAX];
-  snprintf(where, sizeof where, "%s.%s", prefix, name);
+  join(where, sizeof where, prefix, name);
   return bd_error_set(err, BD_ERR_RULES, where,
                       "must be an integer in [%g, %g], got %g", lo, hi, v);
 }
@@ -185,11 +191,11 @@ static bd_status check_count(double v, double lo, double hi, const char *prefix,
 static bd_status take(const bd_provision *p, const char *name, value_range r,
                       double scale, const char *unit, double *dst, bd_error *err) {
   char prefix[BD_ERROR_WHERE_MAX];
-  snprintf(prefix, sizeof prefix, "%s.parameters", p->id);
+  join(prefix, sizeof prefix, p->id, "parameters");
   double v = (double)NAN;
   if (!bd_provision_param(p, name, &v)) {
     char where[BD_ERROR_WHERE_MAX];
-    snprintf(where, sizeof where, "%s.%s", prefix, name);
+    join(where, sizeof where, prefix, name);
     bd_error_set_file(err, p->file);
     return bd_error_set(err, BD_ERR_RULES, where, "missing parameter \"%s\"", name);
   }
@@ -206,7 +212,7 @@ static bd_status take_count(const bd_provision *p, const char *name, double lo,
   double v = (double)NAN;
   if (take(p, name, RANGE_NONNEG, 1.0, "", &v, err)) return err ? err->code : BD_ERR_RULES;
   char prefix[BD_ERROR_WHERE_MAX];
-  snprintf(prefix, sizeof prefix, "%s.parameters", p->id);
+  join(prefix, sizeof prefix, p->id, "parameters");
   if (check_count(v, lo, hi, prefix, name, err)) {
     bd_error_set_file(err, p->file);
     return err ? err->code : BD_ERR_RULES;
@@ -405,6 +411,7 @@ static double truck_moment(const bd_influence *il, const bd_method1959_params *p
   return e.max;
 }
 
+/* Rule: method-1959.loading (H20-S16 truck or lane loading on each lane). */
 static bd_status ratio_with(const bd_influence *il, double span, const bd_method1959_params *p,
                             bd_method1959_ratio *out, bd_error *err) {
   bd_method1959_ratio r;
@@ -441,8 +448,8 @@ bd_status bd_method1959_axle_ratio(double span, const bd_method1959_params *p,
  * heavy, the rest light. */
 static double train_moment(const bd_influence *il, const bd_method1959_params *p,
                            size_t m, size_t h) {
-  double force[3 * BD_METHOD1959_MAX_TRUCKS_PER_LANE];
-  double offset[3 * BD_METHOD1959_MAX_TRUCKS_PER_LANE];
+  double force[3 * BD_METHOD1959_MAX_TRUCKS_PER_LANE] = {0};
+  double offset[3 * BD_METHOD1959_MAX_TRUCKS_PER_LANE] = {0};
   size_t first = (m - h) / 2;
   for (size_t j = 0; j < m; j++) {
     double w = (j >= first && j < first + h) ? 1.0 : p->light_weight_fraction;
@@ -486,6 +493,7 @@ static bd_status binomial(bd_method1959_traffic *t, const bd_method1959_params *
   return BD_OK;
 }
 
+/* Rule: method-1959.traffic (the model in its note). */
 static bd_status p_full_with(const bd_influence *il, const bd_method1959_ratio *ratio,
                              const bd_method1959_params *p, bd_method1959_traffic *out,
                              bd_error *err) {
@@ -537,6 +545,7 @@ bd_status bd_method1959_p_full(double span, const bd_method1959_params *p,
   return st;
 }
 
+/* Rule: method-1959.absorption. */
 double bd_method1959_absorption(double span, const bd_method1959_params *p) {
   if (!p) return (double)NAN;
   int ok = 1;
@@ -712,6 +721,7 @@ static void add(enumerator *en, const char *name, const char *description,
   c->increment_pct = increment(en, axles);
 }
 
+/* Rule: method-1959.probabilities (the in-phase and oscillating factors). */
 static void add_single(enumerator *en, bd_method1959_effect e, size_t k) {
   const bd_method1959_params *p = en->p;
   size_t axles[BD_M1959_N_EFFECTS] = {0};
@@ -740,6 +750,8 @@ static void add_single(enumerator *en, bd_method1959_effect e, size_t k) {
   add(en, name, text, axles, &pr);
 }
 
+/* Rule: method-1959.probabilities (middle fifth, both lanes), and the
+ * single-axle reading p_full x middle fifth of method-1959.combinations. */
 static void add_obstruction(enumerator *en) {
   const bd_method1959_params *p = en->p;
   size_t axles[BD_M1959_N_EFFECTS] = {0};
@@ -760,7 +772,8 @@ static void add_obstruction(enumerator *en) {
   add(en, "obstruction-2-lanes", "obstruction shocks in both lanes at once, in phase", axles, &pb);
 }
 
-/* The paper's two compound combinations; this project's reading multiplies
+/* Rule: method-1959.combinations.
+ * The paper's two compound combinations; this project's reading multiplies
  * the probabilities of the parts and p_combination_in_phase (rules note of
  * method-1959.combinations). */
 static void add_compounds(enumerator *en) {
@@ -856,13 +869,14 @@ bd_status bd_method1959_evaluate(const bd_method1959_input *in,
                                  bd_method1959_result *out, bd_error *err) {
   if (!in || !p || !out)
     return bd_error_set(err, BD_ERR_INTERNAL, "bd_method1959_evaluate", "NULL argument");
-  if (bd_method1959_params_check(p, err) || check_input(in, err))
-    return err ? err->code : BD_ERR_INPUT;
+  bd_status st = bd_method1959_params_check(p, err);
+  if (st == BD_OK) st = check_input(in, err);
+  if (st) return st;
   memset(out, 0, sizeof *out);
   out->span = in->span;
   out->threshold = p->acceptance_threshold;
   out->n_axles = in->n_axles ? in->n_axles : p->max_axles;
-  bd_status st = resolve(in, p, out, err);
+  st = resolve(in, p, out, err);
   if (st) return st;
   enumerator en = {p, in, out};
   for (int e = BD_M1959_FORCED; e <= BD_M1959_OSCILLATING; e++)

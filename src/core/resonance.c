@@ -207,7 +207,7 @@ static void check_divine(const bd_resonance_input *in, const bd_provision *const
     r->L = in->span[k];
     for (size_t i = 0; i < n_prov && !r->has_band; i++) {
       const bd_provision *p = prov[i];
-      double lo = 0.0, hi = INFINITY;
+      double lo = 0.0, hi = (double)INFINITY;
       if (!p || strncmp(p->id, prefix, sizeof prefix - 1) != 0) continue;
       if (!bd_provision_param(p, "L_min_m", &lo)) continue;
       bd_provision_param(p, "L_max_m", &hi);

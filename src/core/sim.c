@@ -36,9 +36,17 @@ bd_vbi_params bd_sim_vbi_params(const bd_model *md) {
   return p;
 }
 
+/* Default start of a vehicle's front axle: on the approach with a road (the
+ * road table starts at -approach and ends at L + exit), at the bridge end
+ * without one. */
+static double default_start(const bd_model *md, int direction) {
+  double L = bd_bridge_length(&md->bridge);
+  if (!md->road.given) return direction > 0 ? 0.0 : L;
+  return direction > 0 ? -md->road.params.approach_length : L + md->road.params.exit_length;
+}
+
 size_t bd_sim_vehicles(const bd_model *md, double v, bd_vbi_vehicle *veh) {
   size_t n = md->n_vehicles < BD_MAX_VEHICLES ? md->n_vehicles : BD_MAX_VEHICLES;
-  double prev_start = NAN;
   for (size_t k = 0; k < n; k++) {
     const bd_vehicle_entry *e = &md->vehicles[k];
     veh[k] = bd_vbi_vehicle_default(&e->vehicle);
@@ -50,18 +58,13 @@ size_t bd_sim_vehicles(const bd_model *md, double v, bd_vbi_vehicle *veh) {
     veh[k].brake_x = e->brake_x;
     veh[k].brake_ratio = e->brake_ratio;
     veh[k].brake_rise_time = e->brake_rise_time;
-    if (e->has_start) {
+    /* Explicit starts for every vehicle, so that headways chain. */
+    if (e->has_start)
       veh[k].start_x = e->start_x;
-    } else if (k > 0 && e->headway > 0.0 && isfinite(prev_start)) {
-      veh[k].start_x = prev_start - veh[k].direction * e->headway;
-    }
-    if (k == 0 && !isfinite(veh[k].start_x)) {
-      /* The solver's default start, made explicit so that headways chain. */
-      double app = md->road.given ? md->road.params.approach_length : 0.0;
-      double L = bd_bridge_length(&md->bridge);
-      veh[k].start_x = veh[k].direction > 0 ? -app : L + app;
-    }
-    prev_start = veh[k].start_x;
+    else if (k > 0 && e->headway > 0.0)
+      veh[k].start_x = veh[k - 1].start_x - veh[k].direction * e->headway;
+    else
+      veh[k].start_x = default_start(md, veh[k].direction);
   }
   return n;
 }

@@ -273,6 +273,7 @@ struct bd_vbi_sink {
   void *ctx;
   bd_vbi_result *out;
   int recording;
+  bd_vbi_static *stat; /* trajectory static reference, or NULL (platoon) */
 };
 
 void bd_vbi_sink_accept(ws_t *w, bd_vbi_sink *s, double t) {
@@ -292,8 +293,10 @@ void bd_vbi_sink_accept(ws_t *w, bd_vbi_sink *s, double t) {
     w->speed_hist[k] = w->veh[k].v;
     if (w->veh[k].v < s->out->min_speed) s->out->min_speed = w->veh[k].v;
   }
-  if (s->recording && s->resp)
+  if (s->recording && s->resp) {
     bd_response_record(s->resp, t, w->u, w->ncont, w->x_hist, w->f_hist);
+    if (s->stat) bd_vbi_static_record(s->stat, s->resp, t, w->ncont, w->x_hist, w->p_hist);
+  }
   if (s->hist) {
     bd_vbi_state st;
     st.t = t;
@@ -323,14 +326,17 @@ static int vehicle_done(const ws_t *w, size_t k) {
   return R->x - S > w->L;
 }
 
-/* Distance of the leading axle to the bridge entry [m] (>= 0 before it). */
-static double distance_to_entry(const ws_t *w) {
-  double d = HUGE_VAL;
+/* Time until the first front axle reaches its bridge end at the current
+ * speeds [s] (0: one is there; HUGE_VAL: none moves). */
+static double time_to_entry(const ws_t *w) {
+  double tmin = HUGE_VAL;
   for (size_t k = 0; k < w->nveh; k++) {
     const vrun_t *R = &w->veh[k];
-    d = fmin(d, R->in->direction < 0 ? R->x - w->L : -R->x);
+    double d = R->in->direction < 0 ? R->x - w->L : -R->x;
+    if (d <= 1e-9 * (1.0 + w->L)) return 0.0;
+    if (R->v > 0.0 && !R->stopped) tmin = fmin(tmin, d / R->v);
   }
-  return d;
+  return tmin;
 }
 
 static bd_status check_input(const bd_modes *m, const bd_response *resp,
@@ -356,11 +362,6 @@ static bd_status check_input(const bd_modes *m, const bd_response *resp,
     if (veh[k].direction != 1 && veh[k].direction != -1)
       return bd_error_set(err, BD_ERR_INPUT, where, "direction: must be +1 or -1, got %d",
                           veh[k].direction);
-    if (veh[k].direction != veh[0].direction)
-      return bd_error_set(err, BD_ERR_INPUT, where,
-                          "direction: all vehicles of one crossing must travel the same "
-                          "way (the static reference of the DAF), got %d and %d",
-                          veh[0].direction, veh[k].direction);
     if (veh[k].braking && !(veh[k].brake_ratio >= 0.0 && veh[k].brake_rise_time >= 0.0 &&
                             isfinite(veh[k].brake_x)))
       return bd_error_set(err, BD_ERR_INPUT, where,
@@ -451,7 +452,20 @@ static bd_status run_once(const bd_modes *m, bd_response *resp, const bd_road *r
     out->static_force[c] = w.con[c].P;
     out->max_force[c] = -HUGE_VAL;
   }
-  bd_vbi_sink sink = {resp, hist, ctx, out, 0};
+  for (size_t c = 0; c < w.ncont; c++) w.p_hist[c] = w.con[c].P;
+  /* a group that does not move as one platoon (directions or speeds
+   * differ, or someone brakes) gets its static reference along the actual
+   * trajectories (vbi_static.c) */
+  int platoon = 1;
+  for (size_t k = 1; k < n; k++)
+    platoon &= veh[k].direction == veh[0].direction && veh[k].speed == veh[0].speed;
+  for (size_t k = 0; k < n && n > 1; k++) platoon &= !veh[k].braking;
+  bd_vbi_sink sink = {resp, hist, ctx, out, 0, NULL};
+  if (resp && !platoon) st = bd_vbi_static_alloc(m, resp, &sink.stat, err);
+  if (st) {
+    ws_free(&w);
+    return st;
+  }
   if (resp) bd_response_reset(resp);
   double t = 0.0, t_done = NAN;
   bd_vbi_sink_accept(&w, &sink, t);
@@ -464,16 +478,18 @@ static bd_status run_once(const bd_modes *m, bd_response *resp, const bd_road *r
     if (!isnan(t_done) && t >= t_done + p->free_vibration_time - 1e-12 * (1.0 + t)) break;
     double h = dt;
     if (m && !w.active) {
-      double d = distance_to_entry(&w), vmax = 0.0;
-      for (size_t k = 0; k < n; k++) vmax = fmax(vmax, w.veh[k].v);
-      if (d <= 1e-9 * (1.0 + w.L) || vmax <= 0.0) {
+      double te = time_to_entry(&w);
+      if (te <= 0.0) {
         w.active = 1; /* the leading axle is at the entry: bridge DOFs join */
         w.factor_valid = 0;
         sink.recording = 1;
         continue;
       }
-      h = fmin(dt_app, d / vmax);
-      if (h < 1e-3 * dt) h = d / vmax; /* land on the entry, not a sliver after */
+      /* land the approach on the entry (braking makes it approximate; the
+       * bridge joins at the first step end within 1e-9 L of it, or the
+       * next step starts on the bridge at rest - exact either way, since
+       * the bridge is unloaded until then) */
+      h = fmin(dt_app, te);
     } else if (!m) {
       h = dt_app;
     }
@@ -497,6 +513,8 @@ static bd_status run_once(const bd_modes *m, bd_response *resp, const bd_road *r
     /* every vehicle stopped (or the run ended) before the bridge: nothing
      * was recorded, the DAF is reported as 0 */
     memset(&out->daf, 0, sizeof out->daf);
+  } else if (st == BD_OK && resp && sink.stat) {
+    st = bd_vbi_static_daf(sink.stat, resp, &out->daf, err);
   } else if (st == BD_OK && resp) {
     /* static reference: the platoon as it started (offsets behind the
      * leading front axle; a -x crossing mirrors the offsets) */
@@ -519,6 +537,7 @@ static bd_status run_once(const bd_modes *m, bd_response *resp, const bd_road *r
       for (size_t c = 0; c < w.ncont; c++) offset[c] = smax - offset[c];
     st = bd_response_daf(resp, force, offset, w.ncont, &out->daf, err);
   }
+  bd_vbi_static_free(sink.stat);
   ws_free(&w);
   return st;
 }

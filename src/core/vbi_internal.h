@@ -102,6 +102,7 @@ typedef struct {
   double *tmp, *tmp2;
   double *scratch;           /* 2 n_modes */
   double x_hist[BD_VBI_MAX_CONTACTS], f_hist[BD_VBI_MAX_CONTACTS], g_hist[BD_VBI_MAX_CONTACTS];
+  double p_hist[BD_VBI_MAX_CONTACTS]; /* static loads [N] */
   double speed_hist[BD_VBI_MAX_VEHICLES];
 } ws_t;
 
@@ -117,6 +118,17 @@ void bd_vbi_sink_accept(ws_t *w, bd_vbi_sink *s, double t);
 bd_status bd_vbi_step_initial(ws_t *w, bd_vbi_result *out, bd_error *err);
 bd_status bd_vbi_step_advance(ws_t *w, double *t, double h_full, bd_vbi_result *out,
                               bd_vbi_sink *sink, bd_error *err);
+
+/* vbi_static.c: the static reference along the actual trajectories. */
+typedef struct bd_vbi_static bd_vbi_static;
+bd_status bd_vbi_static_alloc(const bd_modes *m, const bd_response *resp, bd_vbi_static **out,
+                              bd_error *err);
+void bd_vbi_static_free(bd_vbi_static *s);
+/* after bd_response_record of the same instant: n static loads P[j] at x[j] */
+void bd_vbi_static_record(bd_vbi_static *s, const bd_response *resp, double t, size_t n,
+                          const double *x, const double *P);
+bd_status bd_vbi_static_daf(const bd_vbi_static *s, const bd_response *resp, bd_daf *d,
+                            bd_error *err);
 
 static inline int on_bridge(const ws_t *w, double x) { return w->m && x >= 0.0 && x <= w->L; }
 static inline double road_r(const ws_t *w, double x) { return bd_road_elevation(w->road, x); }

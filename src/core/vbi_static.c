@@ -108,10 +108,19 @@ void bd_vbi_static_record(bd_vbi_static *s, const bd_response *resp, double t, s
   }
 }
 
+/* Index of the largest value; values within BD_VBI_STATIC_TIE (relative) of
+ * it count as ties and the leftmost wins: the static maxima here are
+ * sampled at the time steps (a peak with a kink, error ~ v dt / L), so
+ * mirror sections differ by that sampling error only and the DAmF section
+ * should not flip on it (response.h's exact extremes pick the leftmost). */
+#define BD_VBI_STATIC_TIE 1e-3
+
 static size_t argmax(const double *v, size_t n) {
   size_t k = 0;
   for (size_t i = 1; i < n; i++)
     if (v[i] > v[k]) k = i;
+  for (size_t i = 0; i < k; i++)
+    if (v[i] >= v[k] - BD_VBI_STATIC_TIE * fabs(v[k])) return i;
   return k;
 }
 
