@@ -133,6 +133,35 @@ static void test_resonance_rules(void) {
   bd_test_abs(param("resonance.divine-long", "L_min_m"), 100, 0, "resonance.divine-long over 100 m");
 }
 
+/* method-1959.*: rules/codes/hrb1959.json ([HRB1959] seed 000, "probable
+ * combinations"; the paper's stated values, exact).  tests/test_method1959.c
+ * exercises them in use. */
+static void test_method1959(void) {
+  const double ft = 0.3048;
+  bd_test_abs(param("method-1959.probabilities", "acceptance_threshold"), 1e-4, 0, "method-1959.probabilities threshold 1e-4");
+  bd_test_abs(param("method-1959.probabilities", "p_free_in_phase"), 0.25, 0, "method-1959.probabilities free oscillations in phase 0.25");
+  bd_test_abs(param("method-1959.probabilities", "p_oscillating"), 0.25, 0, "method-1959.probabilities oscillating axle 0.25");
+  bd_test_abs(param("method-1959.probabilities", "p_oscillating_in_phase"), 0.25, 0, "method-1959.probabilities oscillating in phase 0.25");
+  bd_test_abs(param("method-1959.probabilities", "p_obstruction_both_lanes"), 0.01, 0, "method-1959.probabilities obstruction both lanes 0.01");
+  bd_test_abs(param("method-1959.probabilities", "p_obstruction_middle_fifth"), 0.2, 0, "method-1959.probabilities middle fifth 0.2");
+  bd_test_abs(param("method-1959.probabilities", "pulsating_fraction"), 0.25, 0, "method-1959.probabilities pulsating force 25%%");
+  bd_test_abs(param("method-1959.combinations", "p_combination_in_phase"), 0.25, 0, "method-1959.combinations two effects in phase 0.25");
+  bd_test_abs(param("method-1959.combinations", "max_axles"), 5, 0, "method-1959.combinations 5 axles enumerated");
+  bd_test_abs(param("method-1959.traffic", "heavy_fraction"), 0.05, 0, "method-1959.traffic heavy trucks 5%%");
+  bd_test_abs(param("method-1959.traffic", "truck_spacing_ft"), 50, 0, "method-1959.traffic one truck every 50 ft");
+  bd_test_abs(param("method-1959.traffic", "count_at_least"), 0, 0, "method-1959.traffic exactly-k count");
+  bd_test_abs(eval("method-1959.absorption", "reduction", 50 * ft), 0.0, 1e-12, "method-1959.absorption 50 ft: 0");
+  bd_test_abs(eval("method-1959.absorption", "reduction", 75 * ft), 0.10, 1e-12, "method-1959.absorption 75 ft: 10%%");
+  bd_test_abs(eval("method-1959.absorption", "reduction", 150 * ft), 0.25, 1e-12, "method-1959.absorption 150 ft: 25%%");
+  bd_test_abs(eval("method-1959.absorption", "reduction", 225 * ft), 0.375, 1e-12, "method-1959.absorption 225 ft: 37.5%% (linear)");
+  bd_test_abs(eval("method-1959.absorption", "reduction", 300 * ft), 0.50, 1e-12, "method-1959.absorption 300 ft: 50%%");
+  bd_test_abs(eval("method-1959.absorption", "reduction", 400 * ft), 0.50, 1e-12, "method-1959.absorption 400 ft: held at 50%%");
+  bd_test_abs(param("method-1959.loading", "single_axle_kip"), 32, 0, "method-1959.loading single axle 32 kip");
+  bd_test_abs(param("method-1959.loading", "lane_kip_per_ft"), 0.64, 0, "method-1959.loading lane 0.64 kip/ft");
+  bd_test_abs(param("method-1959.loading", "lane_moment_kip"), 18, 0, "method-1959.loading lane 18 kip (moment)");
+  bd_test_abs(param("method-1959.loading", "lanes"), 2, 0, "method-1959.loading 2 lanes");
+}
+
 static void expect_rules_error(const char *text, const char *path_part, const char *what) {
   bd_rules *r = bd_rules_alloc();
   bd_error err;
@@ -199,6 +228,7 @@ int main(void) {
   test_eurocode();
   test_others();
   test_resonance_rules();
+  test_method1959();
   test_negative();
   test_ids_covered();
   bd_rules_free(r);
