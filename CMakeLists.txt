@@ -100,6 +100,18 @@ if(BUILD_TESTING)
   endif()
   add_test(NAME schema_examples COMMAND ${BD_PYTHON} ${CMAKE_SOURCE_DIR}/tests/check_schema.py)
   set_tests_properties(schema_examples PROPERTIES LABELS "cli")
+  # Every example is also a test input: frequency and simulate must succeed.
+  file(GLOB BD_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*.json)
+  foreach(ex ${BD_EXAMPLES})
+    get_filename_component(name ${ex} NAME_WE)
+    add_test(NAME example_frequency_${name}
+      COMMAND bridgedyn frequency ${ex} --quiet --json ${CMAKE_BINARY_DIR}/examples-out/${name}.frequency.json)
+    add_test(NAME example_simulate_${name}
+      COMMAND bridgedyn simulate ${ex} --quiet --json ${CMAKE_BINARY_DIR}/examples-out/${name}.simulate.json)
+    set_tests_properties(example_frequency_${name} example_simulate_${name}
+      PROPERTIES LABELS "examples" TIMEOUT 300)
+  endforeach()
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/examples-out)
   file(GLOB BD_CLI_CASES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/cli/*.case)
   foreach(case ${BD_CLI_CASES})
     get_filename_component(name ${case} NAME_WE)

@@ -108,6 +108,23 @@ int main(int argc, char **argv) {
   }
   bd_vehicle tr = truck40();
   int n_speeds = 13;
+  /* the profiles are built once and shared by all speeds (read-only, as in
+   * the simulation driver); their build time is reported apart */
+  bd_road *roads[64] = {NULL};
+  if (nprof > 64) nprof = 64;
+  double tr0 = now();
+  for (size_t k = 0; k < nprof; k++) {
+    bd_road_params rdp = bd_road_params_default();
+    rdp.bridge_length = 15.0;
+    rdp.exit_length = 20.0;
+    rdp.iso_class = 'A';
+    rdp.seed = 7;
+    if (bd_road_build(&rdp, k, &roads[k], &err)) {
+      fprintf(stderr, "road: %s\n", err.message);
+      return 1;
+    }
+  }
+  double t_roads = now() - tr0;
   size_t n_b = (size_t)n_speeds * nprof, steps_total = 0;
   double daf_sum = 0.0;
   int fail = 0;
@@ -127,17 +144,8 @@ int main(int argc, char **argv) {
       if (!rb) continue;
       size_t prof = i % nprof;
       double kmh = 10.0 + 10.0 * (double)(i / nprof);
-      bd_road_params rdp = bd_road_params_default();
-      rdp.bridge_length = 15.0;
-      rdp.exit_length = 20.0;
-      rdp.iso_class = 'A';
-      rdp.seed = 7;
-      bd_road *road = NULL;
+      const bd_road *road = roads[prof];
       bd_vbi_result r;
-      if (bd_road_build(&rdp, prof, &road, &e2)) {
-        fail++;
-        continue;
-      }
       bd_vbi_vehicle vb = bd_vbi_vehicle_default(&tr);
       vb.speed = kmh / 3.6;
       bd_vbi_params pb = bd_vbi_params_default();
@@ -145,7 +153,6 @@ int main(int argc, char **argv) {
       if (bd_vbi_run(mb, rb, road, &vb, 1, &pb, NULL, NULL, &r, &e2)) fail++;
       steps_total += r.steps;
       daf_sum += r.daf.daf_moment;
-      bd_road_free(road);
     }
     bd_response_free(rb);
   }
@@ -159,6 +166,8 @@ int main(int argc, char **argv) {
          "DAmF %.5f)%s\n",
          nm_b, frac, n_b, tb, threads, (double)n_b / tb, (double)steps_total / (double)n_b,
          daf_sum / (double)n_b, fail ? " FAILURES" : "");
+  printf("    (+ %.2f s to build the %zu road profiles once)\n", t_roads, nprof);
+  for (size_t k = 0; k < nprof; k++) bd_road_free(roads[k]);
   bd_response_free(ra);
   bd_modes_free(ma);
   bd_modes_free(mb);

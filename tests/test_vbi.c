@@ -789,6 +789,56 @@ static void test_meeting(void) {
   free_bridge(&b);
 }
 
+/* ---- structured (Schur/Woodbury) solve = dense reference ------------ */
+
+static void test_solvers(void) {
+  /* same equations, two factorisations: agreement to rounding (1e-9) for
+   * the truck on a random road (elastic tyres, joint) and a rigid-tyre
+   * sprung mass with contact loss (constraints coupling the bridge) */
+  bridge_t b = make_bridge(15.0, 28125.0, 5.655, 0.03, 8);
+  bd_error err;
+  bd_error_init(&err);
+  bd_road_params rp = bd_road_params_default();
+  rp.bridge_length = 15.0;
+  rp.exit_length = 20.0;
+  rp.iso_class = 'B';
+  rp.seed = 11;
+  bd_road *road = NULL;
+  if (bd_road_build(&rp, 0, &road, &err)) {
+    printf("FAIL: road: %s\n", err.message);
+    return;
+  }
+  bd_vbi_vehicle v = bd_vbi_vehicle_default(NULL);
+  v.vehicle = truck40();
+  v.speed = 90.0 / 3.6;
+  bd_vbi_params p = bd_vbi_params_default();
+  bd_vbi_result r1, r2;
+  p.solver = BD_VBI_SOLVER_SCHUR;
+  int ok = run(&b, road, &v, 1, &p, NULL, NULL, &r1);
+  p.solver = BD_VBI_SOLVER_DENSE;
+  ok &= run(&b, road, &v, 1, &p, NULL, NULL, &r2);
+  if (ok) {
+    bd_test_rel(r1.daf.daf_moment, r2.daf.daf_moment, 1e-9, "Schur solve = dense (truck, road B)");
+    bd_test_rel(r1.max_force[4], r2.max_force[4], 1e-9, "Schur = dense: max tyre force");
+  }
+  bd_vehicle sm;
+  bd_vehicle_sprung_mass(20000.0, 3.0, 0.02, &sm, &err);
+  bd_vbi_vehicle s = bd_vbi_vehicle_default(&sm);
+  s.speed = 20.0;
+  s.initial_bounce = -1.5;
+  p.solver = BD_VBI_SOLVER_SCHUR;
+  ok = run(&b, NULL, &s, 1, &p, NULL, NULL, &r1);
+  p.solver = BD_VBI_SOLVER_DENSE;
+  ok &= run(&b, NULL, &s, 1, &p, NULL, NULL, &r2);
+  if (ok) {
+    bd_test_rel(r1.daf.daf_moment, r2.daf.daf_moment, 1e-9,
+                "Schur solve = dense (rigid tyre, contact loss)");
+    bd_test_int((long)r1.n_contact_loss, (long)r2.n_contact_loss, "same contact-loss events");
+  }
+  bd_road_free(road);
+  free_bridge(&b);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   test_moving_force_limit();
@@ -801,6 +851,7 @@ int main(void) {
   test_convergence();
   test_platoon_and_braking();
   test_meeting();
+  test_solvers();
   test_trends();
   return bd_test_summary();
 }

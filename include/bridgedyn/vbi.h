@@ -123,6 +123,16 @@ typedef struct {
  * braking, brake_ratio 0.6, brake_rise_time 0.5 s; vehicle copied in. */
 bd_vbi_vehicle bd_vbi_vehicle_default(const bd_vehicle *v);
 
+/* Linear solver of each step. */
+typedef enum {
+  /* Schur complement on the vehicle block: the modal diagonal plus one
+   * rank-one term per elastic tyre on the bridge inverted by Woodbury,
+   * dense LU of the vehicle block (default; O(nm m^2 + nr^3)) */
+  BD_VBI_SOLVER_SCHUR = 0,
+  /* dense LU with partial pivoting of the whole system (the reference) */
+  BD_VBI_SOLVER_DENSE = 1
+} bd_vbi_solver;
+
 typedef struct {
   double dt;                  /* time step [s]; 0 = the rule below */
   size_t steps_per_crossing;  /* dt <= bridge crossing time / this (default 500) */
@@ -140,6 +150,7 @@ typedef struct {
                                  state at the step start (default 1e-6) */
   size_t max_event_iterations;/* cuts per step before giving up (default 50) */
   int convergence_check;      /* 1: rerun with dt/2, report the DAF change */
+  bd_vbi_solver solver;       /* default BD_VBI_SOLVER_SCHUR */
 } bd_vbi_params;
 
 bd_vbi_params bd_vbi_params_default(void);

@@ -79,6 +79,7 @@ bd_vbi_params bd_vbi_params_default(void) {
   p.stop_speed = 0.015;
   p.event_tolerance = 1e-6;
   p.max_event_iterations = 50;
+  p.solver = BD_VBI_SOLVER_SCHUR;
   return p;
 }
 
@@ -143,6 +144,8 @@ static void ws_free(ws_t *w) {
   free(w->bd);
   free(w->tmp);
   free(w->scratch);
+  free(w->sc_d);
+  free(w->sc_cappiv);
   free(w->piv);
 }
 
@@ -253,9 +256,21 @@ static bd_status ws_alloc(ws_t *w, size_t nmax) {
   w->bd = calloc(nmax, sizeof(double));
   w->tmp = calloc(2 * nmax, sizeof(double));
   w->scratch = calloc(2 * w->nm + 2, sizeof(double));
+  size_t nmc = w->nm * w->ncont;
+  w->sc_d = calloc(2 * w->nm + 4 * nmc + w->ncont * w->ncont + 1, sizeof(double));
+  w->sc_cappiv = calloc(w->ncont + 1, sizeof(size_t));
+  if (w->sc_d) {
+    w->sc_zb = w->sc_d + w->nm;
+    w->sc_phi = w->sc_zb + w->nm;
+    w->sc_psi = w->sc_phi + nmc;
+    w->sc_x = w->sc_psi + nmc;
+    w->sc_ud = w->sc_x + nmc;
+    w->sc_cap = w->sc_ud + nmc;
+  }
   w->piv = calloc(nmax, sizeof(size_t));
   if (!w->omega || !w->zeta || !w->Mv || !w->Cv || !w->Kv || !w->block || !w->phi ||
-      !w->dphi || !w->Ad || !w->bd || !w->tmp || !w->scratch || !w->piv)
+      !w->dphi || !w->Ad || !w->bd || !w->tmp || !w->scratch || !w->piv || !w->sc_d ||
+      !w->sc_cappiv)
     return BD_ERR_NOMEM;
   w->v = w->u + (n + 1);
   w->a = w->v + (n + 1);

@@ -101,6 +101,15 @@ typedef struct {
   /* scratch */
   double *tmp, *tmp2;
   double *scratch;           /* 2 n_modes */
+  /* structured solve (vbi_step.c): per contact on the bridge */
+  double *sc_d;              /* modal diagonal, nm */
+  double *sc_phi, *sc_psi, *sc_x, *sc_ud; /* nm x ncont each */
+  double *sc_cap;            /* ncont x ncont Woodbury capacitance, LU */
+  double *sc_zb;             /* nm */
+  size_t *sc_cappiv;
+  size_t sc_row[BD_VBI_MAX_CONTACTS]; /* local row in the vehicle block */
+  double sc_g[BD_VBI_MAX_CONTACTS];
+  size_t sc_m, sc_me;        /* contacts on the bridge, of them elastic */
   double x_hist[BD_VBI_MAX_CONTACTS], f_hist[BD_VBI_MAX_CONTACTS], g_hist[BD_VBI_MAX_CONTACTS];
   double p_hist[BD_VBI_MAX_CONTACTS]; /* static loads [N] */
   double speed_hist[BD_VBI_MAX_VEHICLES];

@@ -537,13 +537,16 @@ static void trial_forces(ws_t *w) {
     if (F->state == 0) {
       F->g1 = F->Flim - fabs(F->force1);
     } else {
-      /* sliding velocity at the trial end from the quadratic through the
-       * last three states (variable-step BDF2 derivative): massless axles
-       * have no velocity state (their Newmark velocities jump at each kink),
-       * and the step-average velocity would place the reversal late */
+      /* sliding velocity at the trial end: the Newmark relative velocity
+       * for a massive axle; for a massless one (no velocity state: its
+       * Newmark velocity jumps at each kink) the derivative of the quadratic
+       * through the last three states (variable-step BDF2), because the
+       * step-average velocity would place the reversal late */
       double d1 = fr_delta(F, w->u1), d0 = fr_delta(F, w->u), h1 = w->h_trial;
       double vel = (d1 - d0) / h1;
-      if (!isnan(F->t_prev)) {
+      if (w->Mv[F->dof_a - w->nm] > 0.0) {
+        vel = fr_delta(F, w->v1); /* a massive axle: its velocity is state */
+      } else if (!isnan(F->t_prev)) {
         double h0 = w->t_trial0 - F->t_prev;
         if (h0 > 0.0)
           vel = d1 * (2.0 * h1 + h0) / (h1 * (h1 + h0)) - d0 * (h1 + h0) / (h1 * h0) +
