@@ -29,6 +29,7 @@ typedef struct {
   char checker[BD_TEXT_MAX];
   char date[BD_TEXT_MAX];
   int us_units; /* display units of reports: 0 SI, 1 US customary */
+  int page;     /* report page size: 0 the template's default, 1 A4, 2 Letter */
 } bd_project;
 
 /* How the section was given, kept for the report ("show the working"). */
@@ -143,7 +144,51 @@ typedef struct {
 typedef struct {
   size_t n_lanes;
   double lane_width;   /* [m] */
+  int given;           /* a "lanes" object was present (design lists the default) */
 } bd_lanes;
+
+/* Options of the design job ("design" object; design.h).  Every field is
+ * optional: a has_ flag 0 (or a count 0) means "not given", and the design
+ * module takes the documented default and lists it as an assumption. */
+#define BD_DESIGN_MAX_SPEEDS 16
+#define BD_DESIGN_MAX_FEATURES 8
+#define BD_DESIGN_N_EFFECTS 4       /* E1..E4 = bd_method1959_effect order */
+#define BD_DESIGN_N_PROBABILITIES 8 /* order of bd_design_probability_name() */
+
+typedef struct {
+  char name[48];
+  double spacing;      /* [m] > 0 */
+} bd_design_feature;
+
+typedef struct {
+  int given;                       /* a "design" object was present */
+  size_t n_speeds;
+  double speed[BD_DESIGN_MAX_SPEEDS]; /* design speeds [m/s], ascending */
+  size_t n_axles;                  /* axles per effect of the 1959 enumeration (0: rules) */
+  int has_effect[BD_DESIGN_N_EFFECTS];
+  double effect_pct[BD_DESIGN_N_EFFECTS]; /* overrides of E1..E4 [%] */
+  int has_p_full;
+  double p_full;                   /* [-] */
+  int has_r;
+  double r;                        /* [-] */
+  int has_absorption;
+  double absorption;               /* reduction of E3 [-] */
+  int has_probability[BD_DESIGN_N_PROBABILITIES];
+  double probability[BD_DESIGN_N_PROBABILITIES]; /* overrides [-] */
+  size_t n_features;
+  bd_design_feature feature[BD_DESIGN_MAX_FEATURES]; /* deck feature spacings */
+  char material[16];               /* "steel", "rc", "pc", "composite", "timber", "other"; "" */
+  int pedestrians;                 /* 1: the bridge carries pedestrians */
+  int has_peak_acceleration;
+  double peak_acceleration;        /* footbridge check [m/s^2] */
+  int has_joint_distance;
+  double joint_distance;           /* from an expansion joint [m] */
+  char axle_vehicle[64];           /* library id of the single axle ("": default) */
+  int has_vehicle_frequency;
+  double vehicle_frequency;        /* sprung-mass axle instead of the library [Hz] */
+  int has_wheel_radius;
+  double wheel_radius;             /* plank hub path [m] */
+} bd_design_spec;
 
 typedef struct {
   bd_project project;
@@ -157,6 +202,7 @@ typedef struct {
   bd_road_spec road;
   bd_speeds speeds;
   bd_analysis analysis;
+  bd_design_spec design;             /* options of the design job */
   char source_file[1024];
   char sha256[65];                   /* of the input file */
 } bd_model;

@@ -139,6 +139,33 @@ void bd_vbi_static_record(bd_vbi_static *s, const bd_response *resp, double t, s
 bd_status bd_vbi_static_daf(const bd_vbi_static *s, const bd_response *resp, bd_daf *d,
                             bd_error *err);
 
+/* vbi_solve.c: dense LU (partial pivoting, row-major, in place; returns 1
+ * on a zero pivot) and the structured Schur/Woodbury solve: factor builds
+ * the Schur complement into w->Ad (holding A_vv, w->nloc = its size) and
+ * factorises the Woodbury capacitance (returns 1 if singular); solve takes
+ * w->bd = [b_b; b_v] and writes [q; y] into w->tmp2. */
+int bd_vbi_lu_factor(double *A, size_t n, size_t *piv);
+void bd_vbi_lu_solve(const double *A, size_t n, const size_t *piv, const double *b, double *x);
+int bd_vbi_schur_factor(ws_t *w, double h);
+void bd_vbi_schur_solve(ws_t *w);
+
+/* Newmark average-acceleration coefficients for step h. */
+typedef struct {
+  double a0, a1, a2, a3;
+} nm_coef;
+
+static inline nm_coef newmark(double h) {
+  nm_coef c = {4.0 / (h * h), 2.0 / h, 4.0 / h, 1.0};
+  return c;
+}
+
+/* Speed of a contact point along x (signed by the direction) [m/s]. */
+static inline double contact_speed(const ws_t *w, const contact_t *C) {
+  const vrun_t *R = &w->veh[C->veh];
+  double dir = R->in->direction < 0 ? -1.0 : 1.0;
+  return dir * R->v1;
+}
+
 static inline int on_bridge(const ws_t *w, double x) { return w->m && x >= 0.0 && x <= w->L; }
 static inline double road_r(const ws_t *w, double x) { return bd_road_elevation(w->road, x); }
 

@@ -65,9 +65,9 @@
 #define BD_NOTE_KEYS "description", "comment"
 static const char *const keys_root[] = {"$schema", "project", "bridge", "lanes",
                                         "vehicle", "vehicles", "speeds", "analysis",
-                                        "road", BD_NOTE_KEYS, NULL};
+                                        "road", "design", BD_NOTE_KEYS, NULL};
 static const char *const keys_project[] = {"name", "bridge_id", "designer", "checker",
-                                           "date", "units", BD_NOTE_KEYS, NULL};
+                                           "date", "units", "page", BD_NOTE_KEYS, NULL};
 static const char *const keys_bridge[] = {"spans", "supports", "section", "damping_ratio",
                                           BD_NOTE_KEYS, NULL};
 static const char *const keys_section_direct[] = {
@@ -117,6 +117,19 @@ static const char *const keys_feature_plank[] = {"type", "position", "wheel_radi
 static const char *const keys_feature_gap[] = {"type", "position", "depth", "width",
                                                BD_NOTE_KEYS, NULL};
 
+static const char *const keys_design[] = {
+    "speeds", "n_axles", "effects", "p_full", "r", "absorption", "probabilities",
+    "features", "material", "pedestrians", "peak_acceleration", "joint_distance",
+    "axle_vehicle", "vehicle_frequency", "wheel_radius", BD_NOTE_KEYS, NULL};
+/* E1..E4 in the order of bd_method1959_effect. */
+static const char *const keys_design_effects[] = {"E1", "E2", "E3", "E4", BD_NOTE_KEYS, NULL};
+/* The order of bd_design_spec.probability[] (design.h, bd_design_probability_name). */
+static const char *const keys_design_probabilities[] = {
+    "p_free_in_phase", "p_oscillating", "p_oscillating_in_phase", "p_obstruction_both_lanes",
+    "p_obstruction_middle_fifth", "acceptance_threshold", "pulsating_fraction",
+    "p_combination_in_phase", BD_NOTE_KEYS, NULL};
+static const char *const keys_design_feature[] = {"name", "spacing", BD_NOTE_KEYS, NULL};
+
 static const struct {
   const char *object;
   const char *const *keys;
@@ -149,6 +162,10 @@ static const struct {
     {"road.feature.ramp", keys_feature_ramp},
     {"road.feature.plank", keys_feature_plank},
     {"road.feature.gap", keys_feature_gap},
+    {"$.design", keys_design},
+    {"$.design.effects", keys_design_effects},
+    {"$.design.probabilities", keys_design_probabilities},
+    {"$.design.features[]", keys_design_feature},
 };
 #define BD_N_KEY_TABLES (sizeof key_tables / sizeof key_tables[0])
 
@@ -167,6 +184,7 @@ const char *bd_input_key_object(size_t i) {
 static const char *const support_names[] = {"pinned", "fixed", "free", NULL};
 static const char *const method_names[] = {"auto", "closed_form", "fe", NULL};
 static const char *const units_names[] = {"SI", "US", NULL};
+static const char *const page_names[] = {"A4", "Letter", NULL};
 
 /* ------------------------------------------------------------------------ */
 /* Parse context and small helpers.                                          */
@@ -514,12 +532,16 @@ static bd_status parse_project(bd_in *in, const cJSON *j, bd_project *p) {
   if (st == BD_OK) st = opt_text(in, j, path, "checker", p->checker, sizeof p->checker);
   if (st == BD_OK) st = opt_text(in, j, path, "date", p->date, sizeof p->date);
   if (st == BD_OK) st = opt_choice(in, j, path, "units", units_names, &p->us_units);
+  int page = -1; /* absent: the report template's default */
+  if (st == BD_OK) st = opt_choice(in, j, path, "page", page_names, &page);
+  p->page = page + 1;
   return st;
 }
 
 static bd_status parse_lanes(bd_in *in, const cJSON *j, bd_lanes *l) {
   const char *path = "$.lanes";
   bd_status st = expect_object(in, j, path, keys_lanes);
+  l->given = 1;
   /* 8 lanes: a generous bound for one beam-model deck; guards typos like 40. */
   if (st == BD_OK) st = opt_count(in, j, path, "count", 1, 8, &l->n_lanes);
   if (st == BD_OK) st = opt_quantity(in, j, path, "width", "m", range_positive, &l->lane_width);
@@ -1609,6 +1631,132 @@ static bd_status parse_road(bd_in *in, const cJSON *j, bd_model *m) {
 }
 
 /* ------------------------------------------------------------------------ */
+/* design options (design.h)                                                 */
+
+static const char *const material_names[] = {"steel", "rc", "pc", "composite", "timber",
+                                             "other", NULL};
+
+static bd_status parse_design_speeds(bd_in *in, const cJSON *d, bd_design_spec *s) {
+  const char *path = "$.design.speeds";
+  const cJSON *j = member(d, "speeds");
+  if (!j) return BD_OK;
+  size_t n = 0;
+  bd_status st = array_of(in, j, path, "an array of design speeds", 1, BD_DESIGN_MAX_SPEEDS, &n);
+  for (size_t i = 0; st == BD_OK && i < n; ++i) {
+    bd_path p;
+    path_index(p, path, i);
+    st = quantity(in, cJSON_GetArrayItem(j, (int)i), p, "m/s", range_positive, &s->speed[i]);
+  }
+  if (st != BD_OK) return st;
+  s->n_speeds = n;
+  sort_ascending(s->speed, n);
+  return BD_OK;
+}
+
+/* A plain number in [lo, hi] with its has_ flag (percentages, probabilities). */
+static bd_status opt_flagged(bd_in *in, const cJSON *obj, const char *path, const char *key,
+                             bd_range r, int *has, double *out) {
+  if (!member(obj, key)) return BD_OK;
+  *has = 1;
+  return opt_quantity(in, obj, path, key, "1", r, out);
+}
+
+static bd_status parse_design_effects(bd_in *in, const cJSON *d, bd_design_spec *s) {
+  const char *path = "$.design.effects";
+  const cJSON *j = member(d, "effects");
+  if (!j) return BD_OK;
+  bd_status st = expect_object(in, j, path, keys_design_effects);
+  /* percent of the axle's static deflection; 1000 % guards unit slips */
+  static const bd_range range_pct = {0.0, 1000.0, 0, 0};
+  for (size_t e = 0; st == BD_OK && e < BD_DESIGN_N_EFFECTS; ++e)
+    st = opt_flagged(in, j, path, keys_design_effects[e], range_pct, &s->has_effect[e],
+                     &s->effect_pct[e]);
+  return st;
+}
+
+static bd_status parse_design_probabilities(bd_in *in, const cJSON *d, bd_design_spec *s) {
+  const char *path = "$.design.probabilities";
+  const cJSON *j = member(d, "probabilities");
+  if (!j) return BD_OK;
+  bd_status st = expect_object(in, j, path, keys_design_probabilities);
+  static const bd_range range_p = {0.0, 1.0, 0, 0};
+  for (size_t k = 0; st == BD_OK && k < BD_DESIGN_N_PROBABILITIES; ++k)
+    st = opt_flagged(in, j, path, keys_design_probabilities[k], range_p, &s->has_probability[k],
+                     &s->probability[k]);
+  return st;
+}
+
+static bd_status parse_design_features(bd_in *in, const cJSON *d, bd_design_spec *s) {
+  const char *path = "$.design.features";
+  const cJSON *j = member(d, "features");
+  if (!j) return BD_OK;
+  size_t n = 0;
+  bd_status st = array_of(in, j, path, "an array of {\"name\", \"spacing\"}", 0,
+                          BD_DESIGN_MAX_FEATURES, &n);
+  for (size_t i = 0; st == BD_OK && i < n; ++i) {
+    bd_path p;
+    path_index(p, path, i);
+    const cJSON *f = cJSON_GetArrayItem(j, (int)i);
+    bd_design_feature *df = &s->feature[i];
+    st = expect_object(in, f, p, keys_design_feature);
+    if (st == BD_OK) st = req_quantity(in, f, p, "spacing", "m", range_positive, &df->spacing);
+    snprintf(df->name, sizeof df->name, "feature %zu", i + 1);
+    if (st == BD_OK) st = opt_text(in, f, p, "name", df->name, sizeof df->name);
+  }
+  s->n_features = n;
+  return st;
+}
+
+static bd_status parse_design(bd_in *in, const cJSON *j, bd_model *m) {
+  const char *path = "$.design";
+  bd_design_spec *s = &m->design;
+  bd_status st = expect_object(in, j, path, keys_design);
+  if (st != BD_OK) return st;
+  s->given = 1;
+  static const bd_range range_p = {0.0, 1.0, 0, 0};
+  st = parse_design_speeds(in, j, s);
+  if (st == BD_OK) st = opt_count(in, j, path, "n_axles", 1, 16, &s->n_axles);
+  if (st == BD_OK) st = parse_design_effects(in, j, s);
+  if (st == BD_OK) st = opt_flagged(in, j, path, "p_full", range_p, &s->has_p_full, &s->p_full);
+  static const bd_range range_r = {0.0, 1.0, 1, 0};
+  if (st == BD_OK) st = opt_flagged(in, j, path, "r", range_r, &s->has_r, &s->r);
+  if (st == BD_OK)
+    st = opt_flagged(in, j, path, "absorption", range_p, &s->has_absorption, &s->absorption);
+  if (st == BD_OK) st = parse_design_probabilities(in, j, s);
+  if (st == BD_OK) st = parse_design_features(in, j, s);
+  int mat = -1;
+  if (st == BD_OK) st = opt_choice(in, j, path, "material", material_names, &mat);
+  if (st == BD_OK && mat >= 0) snprintf(s->material, sizeof s->material, "%s", material_names[mat]);
+  if (st == BD_OK) st = opt_bool(in, j, path, "pedestrians", &s->pedestrians);
+  if (st == BD_OK && member(j, "peak_acceleration")) {
+    s->has_peak_acceleration = 1;
+    st = opt_quantity(in, j, path, "peak_acceleration", "m/s^2", range_nonneg,
+                      &s->peak_acceleration);
+  }
+  if (st == BD_OK && member(j, "joint_distance")) {
+    s->has_joint_distance = 1;
+    st = opt_quantity(in, j, path, "joint_distance", "m", range_nonneg, &s->joint_distance);
+  }
+  if (st == BD_OK) st = opt_text(in, j, path, "axle_vehicle", s->axle_vehicle, sizeof s->axle_vehicle);
+  if (st == BD_OK && s->axle_vehicle[0] && !library_id_ok(s->axle_vehicle))
+    st = input_error(in, "$.design.axle_vehicle",
+                     "a library id has letters, digits, '-', '_' and '.' only, got \"%s\"",
+                     s->axle_vehicle);
+  if (st == BD_OK && member(j, "vehicle_frequency")) {
+    s->has_vehicle_frequency = 1;
+    st = opt_quantity(in, j, path, "vehicle_frequency", "Hz", range_positive,
+                      &s->vehicle_frequency);
+  }
+  if (st == BD_OK && member(j, "wheel_radius")) {
+    s->has_wheel_radius = 1;
+    /* the hub path needs R > the 1 in board height (road.h) */
+    static const bd_range range_radius = {0.0254, 5.0, 1, 0};
+    st = opt_quantity(in, j, path, "wheel_radius", "m", range_radius, &s->wheel_radius);
+  }
+  return st;
+}
+
+/* ------------------------------------------------------------------------ */
 /* the document                                                              */
 
 static bd_status parse_root(bd_in *in, const cJSON *root, bd_model *m) {
@@ -1629,6 +1777,7 @@ static bd_status parse_root(bd_in *in, const cJSON *root, bd_model *m) {
   if ((st = parse_speeds(in, j, &m->speeds)) != BD_OK) return st;
   if ((j = member(root, "analysis")) && (st = parse_analysis(in, j, m)) != BD_OK) return st;
   if ((j = member(root, "road")) && (st = parse_road(in, j, m)) != BD_OK) return st;
+  if ((j = member(root, "design")) && (st = parse_design(in, j, m)) != BD_OK) return st;
   return check_traffic(in, m);
 }
 

@@ -1,0 +1,226 @@
+/* bridgedyn/design.h - the design job: the five steps of the 1959 procedure.
+ *
+ * bd_design_run() follows DOMAIN.md section 1 ([HRB1959], closing design
+ * procedure) for any valid bd_model and fills ONE result struct, which the
+ * CLI writes as JSON and a report renders:
+ *
+ *  1. frequency: the modes (closed form or FE) and the section working
+ *     (bd_model.section[]), the cross-checks of bd_freqcheck (EN 1991-2 band,
+ *     n0 = 17.75/sqrt(delta0)) with a flag when f1 lies outside the band, and
+ *     the loaded frequency with the design vehicle (Rayleigh, mass-normalised
+ *     modes): f_loaded = f1 / sqrt(1 + sum_j M_j phi_1(x_j)^2),
+ *     M_j = static axle load / g, axles at the front-axle position of the
+ *     largest static midspan moment of the reference span;
+ *  2-3. the 1959 method (method1959.h): the single-axle effects E1..E4 in
+ *     percent of the axle's static deflection at the section of the largest
+ *     static deflection ("centreline"), computed by the simulation core at
+ *     every design speed, the largest over the speeds taken:
+ *       E1 + E2 = 100 (DAF_w - 1) of one axle_load moving force
+ *                 (bd_moving_force_run), split with the E1 closed form;
+ *       E3      = 100 (DAF_w(A_v = +-0.25) - DAF_w(A_v = 0)) of the single
+ *                 axle (library vehicle or sprung mass) with the initial
+ *                 bounce A_v = pulsating fraction (seed 001 eq. (12): A_v is
+ *                 the pulsating force over the spring load), the larger sign;
+ *       E4      = 100 (DAF_w(plank) - DAF_w(flat)) of the same axle over the
+ *                 idealised plank hub path (bd_road_feature_plank_hub) at
+ *                 BD_DESIGN_PLANK_POSITIONS places in the middle fifth of the
+ *                 reference span, loss of contact included, the largest;
+ *     the closed forms beside them (bd_method1959_effects_closed_form);
+ *     overrides from the input win.  Then r(L), p_full(L), the candidates,
+ *     accepted / rejected, the allowance (bd_method1959_evaluate);
+ *  4. the member-stress note, with the simulated reaction (end shear) DAF;
+ *  codes: bd_codes_compare over every provision with three method rows: the
+ *     1959 allowance, the Humar-Kashif envelope (max over phi in [0, 2.5] of
+ *     the sprung-mass DAF at kappa = vehicle mass / reference-span mass and
+ *     alpha of the highest design speed; BD_DESIGN_HK_POINTS values of phi)
+ *     and the simulated characteristic DAF (bd_sim_run: the user's vehicles,
+ *     speeds and road; mean + k sigma);
+ *  5. resonance: bd_resonance_check with the frequencies, spans, speed range
+ *     (the input's speeds and the design speeds), deck features, axle
+ *     spacings, the critical speed of the sweep, pedestrians.
+ * Whatever the file does not give takes a documented default and is listed
+ * in result.assumption[] (one sentence each).
+ *
+ * Core layer: no rules loading, no printing.  The caller passes the loaded
+ * provisions (an array of pointers, see codes.h) and the single design axle
+ * (the library vehicle rules/vehicles/<id>.json read by the io layer, or
+ * none: then a sprung mass).
+ * Units: SI in every field except the *_pct fields (percent).
+ * Ownership: bd_design_result is transparent and large (~1 MB): allocate it
+ * with bd_design_result_alloc, free with bd_design_result_free (NULL-safe).
+ * bd_design_run allocates its workspaces and frees them before returning.
+ */
+#ifndef BRIDGEDYN_DESIGN_H
+#define BRIDGEDYN_DESIGN_H
+
+#include <stddef.h>
+
+#include "bridgedyn/codes.h"
+#include "bridgedyn/error.h"
+#include "bridgedyn/freqcheck.h"
+#include "bridgedyn/method1959.h"
+#include "bridgedyn/model.h"
+#include "bridgedyn/provision.h"
+#include "bridgedyn/resonance.h"
+#include "bridgedyn/sim.h"
+#include "bridgedyn/vehicle.h"
+
+#define BD_DESIGN_MAX_MODES 8
+#define BD_DESIGN_MAX_ASSUMPTIONS 40
+#define BD_DESIGN_TEXT 320
+#define BD_DESIGN_HK_POINTS 26       /* phi = 0, 0.1, ..., 2.5 */
+#define BD_DESIGN_HK_PHI_MAX 2.5     /* seed 001 practical range of phi */
+#define BD_DESIGN_PLANK_POSITIONS 3  /* start, middle, end of the middle fifth */
+#define BD_DESIGN_DEFAULT_SPEEDS 5   /* design speeds taken from $.speeds */
+#define BD_DESIGN_WHEEL_RADIUS 0.5   /* default wheel radius of the hub path [m] */
+#define BD_DESIGN_AXLE_ID "h20-s16-axle-hrb1959"
+/* Plank runs: road_resolution [m] of the time step (resolves the ~0.37 m hub
+ * path with ~40 steps) and the approach length [m]. */
+#define BD_DESIGN_PLANK_RESOLUTION 0.01
+#define BD_DESIGN_APPROACH 20.0
+
+/* Name of bd_design_spec.probability[k] ("p_free_in_phase", ...), NULL
+ * beyond BD_DESIGN_N_PROBABILITIES. */
+const char *bd_design_probability_name(size_t k);
+
+/* What the caller passes besides the model. */
+typedef struct {
+  const bd_provision *const *prov; /* loaded provisions (codes.h) */
+  size_t n_prov;
+  int has_axle;                    /* 1: axle below is the library vehicle */
+  bd_vehicle axle;                 /* single design axle (one body) */
+  char axle_name[BD_TEXT_MAX];     /* its name, for the report */
+  int threads;                     /* OpenMP threads, 0 default */
+} bd_design_options;
+
+bd_design_options bd_design_options_default(void);
+
+/* Step 1. */
+typedef struct {
+  int modes_method;                 /* bd_modes_method used */
+  size_t n_modes;
+  double frequency[BD_DESIGN_MAX_MODES]; /* first modes [Hz] */
+  double f1;                        /* [Hz] */
+  size_t ref_span;                  /* reference span: the longest (0-based) */
+  double ref_L;                     /* [m] */
+  double ref_mass;                  /* mass of the reference span [kg] */
+  bd_freqcheck check;
+  int outside_band;                 /* band applicable and f1 outside it */
+  /* loaded frequency (Rayleigh) */
+  double x_midspan;                 /* midspan of the reference span [m] */
+  double front_position;            /* front axle at the largest static moment [m] */
+  size_t n_axles_on;                /* design-vehicle axles on the bridge there */
+  double axle_x[BD_MAX_AXLES];      /* [m] */
+  double axle_mass[BD_MAX_AXLES];   /* static load / g [kg] */
+  double axle_phi1[BD_MAX_AXLES];   /* phi_1 at the axle [kg^-1/2] */
+  double added;                     /* sum M_j phi_1(x_j)^2 [-] */
+  double f_loaded;                  /* [Hz] */
+} bd_design_frequency;
+
+/* Single-axle effects at one design speed [%]. */
+typedef struct {
+  double speed;                     /* [m/s] */
+  double n;                         /* load-passage frequency v / (2 L) [Hz] */
+  int e1_closed_ok;                 /* closed forms defined (n < n0) */
+  double daf_rolling;               /* moving single axle, deflection DAF [-] */
+  double rolling_pct;               /* E1 + E2 simulated [%] */
+  double e1_pct, e2_pct;            /* the split [%] */
+  double daf_still, daf_bounce_pos, daf_bounce_neg; /* sprung axle, A_v 0, +A, -A */
+  double e3_pct;                    /* [%] */
+  double daf_plank[BD_DESIGN_PLANK_POSITIONS];
+  size_t plank_losses;              /* contact losses over the plank runs */
+  double e4_pct;                    /* [%] */
+  bd_method1959_effects closed;     /* closed forms (E4 0: none) */
+} bd_design_effect_speed;
+
+/* Steps 2-3. */
+typedef struct {
+  size_t n_speeds;
+  bd_design_effect_speed at[BD_DESIGN_MAX_SPEEDS];
+  double axle_load;                 /* single axle [N] (rules loading) */
+  double pulsating_fraction;        /* A_v [-] */
+  double vehicle_frequency;         /* N, bounce of the design axle [Hz] */
+  double axle_mass;                 /* total mass of the design axle [kg] */
+  double wheel_radius;              /* [m] */
+  double plank_position[BD_DESIGN_PLANK_POSITIONS]; /* board start [m] */
+  bd_method1959_effects computed;   /* max over the speeds [%] */
+  size_t computed_speed[BD_M1959_N_EFFECTS]; /* index of the speed of each max */
+  bd_method1959_effects closed_max; /* closed forms, max over the speeds (E4 0) */
+  int overridden[BD_M1959_N_EFFECTS];
+  bd_method1959_effects used;       /* what went into the enumeration [%] */
+  bd_method1959_params params;      /* rules + overrides */
+  bd_method1959_result method;
+  double allowance_factor;          /* 1 + allowance / 100 [-] */
+} bd_design_method;
+
+/* Step 4. */
+typedef struct {
+  char note[BD_DESIGN_TEXT * 2];
+  double daf_reaction;              /* simulated end-shear (reaction) DAF, max over speeds [-] */
+  double speed_reaction;            /* [m/s] */
+  double daf_moment;                /* simulated mean moment DAF, max over speeds [-] */
+} bd_design_members;
+
+/* Humar-Kashif envelope. */
+typedef struct {
+  double speed;                     /* highest design speed [m/s] */
+  double alpha;                     /* v / (2 L f1) [-] */
+  double kappa;                     /* vehicle mass / bridge mass [-] */
+  double s_over_l;                  /* 0: single sprung mass */
+  double vehicle_mass;              /* [kg] */
+  double phi[BD_DESIGN_HK_POINTS];
+  double daf[BD_DESIGN_HK_POINTS];  /* deflection DAF (phi = 0: moving force) */
+  double envelope;                  /* max daf [-] */
+  double phi_at;                    /* phi of the max */
+} bd_design_envelope;
+
+/* Simulated DAF statistics (bd_sim_run). */
+typedef struct {
+  size_t n_speeds;
+  size_t n_profiles;
+  double k;                         /* characteristic = mean + k sd */
+  double daf_mean;                  /* largest mean moment DAF [-] */
+  double speed_mean;                /* [m/s] */
+  double daf_char;                  /* largest characteristic moment DAF [-] */
+  double speed_char;                /* [m/s] */
+  double sd_char;                   /* sd at that speed */
+  double critical_speed;            /* largest mean deflection DAF [m/s] */
+  double daf_deflection;            /* that DAF [-] */
+  size_t contact_losses;
+} bd_design_simulation;
+
+typedef struct {
+  double design_speed_min, design_speed_max; /* [m/s] */
+  bd_design_frequency frequency;
+  bd_design_method method;
+  bd_design_members members;
+  bd_design_envelope envelope;
+  bd_design_simulation simulation;
+  bd_codes_input codes_input;
+  bd_codes_table codes;
+  bd_resonance_input resonance_input;
+  bd_resonance_result resonance;
+  unsigned long seed;               /* road seed used by the simulation */
+  size_t n_assumptions;
+  char assumption[BD_DESIGN_MAX_ASSUMPTIONS][BD_DESIGN_TEXT];
+} bd_design_result;
+
+bd_design_result *bd_design_result_alloc(void);
+void bd_design_result_free(bd_design_result *r);
+
+/* Rayleigh estimate of the loaded first frequency [Hz]:
+ * f1 / sqrt(1 + sum_j mass[j] phi1[j]^2), phi1 mass-normalised [kg^-1/2]. */
+double bd_design_loaded_frequency(double f1, const double *mass, const double *phi1, size_t n);
+
+/* The design speeds of the model: $.design.speeds, else up to
+ * BD_DESIGN_DEFAULT_SPEEDS of $.speeds (first, last, evenly between);
+ * returns the count (into v[BD_DESIGN_MAX_SPEEDS]), *defaulted = 1 when the
+ * default was used. */
+size_t bd_design_speeds(const bd_model *md, double *v, int *defaulted);
+
+/* The five steps (see above).  Errors: those of the modules called (input,
+ * numerical, BD_ERR_RULES for missing hrb1959 or resonance provisions). */
+bd_status bd_design_run(const bd_model *md, const bd_design_options *o, bd_design_result *out,
+                        bd_error *err);
+
+#endif

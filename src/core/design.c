@@ -1,0 +1,520 @@
+/* design.c - the design job: the five steps of the 1959 design procedure
+ * for one bridge, every step's inputs, working and results in one struct.
+ *
+ * Method (design.h gives the definitions): the modes and the frequency
+ * cross-checks (modes.c, freqcheck.c), the loaded frequency by Rayleigh's
+ * quotient with the axle masses added at their positions, the single-axle
+ * effects of the 1959 method computed by the simulation core (moving force
+ * and vehicle-bridge interaction runs, all independent, run in parallel),
+ * the 1959 enumeration (method1959.c), the Monte Carlo DAF statistics
+ * (sim.c), the code comparison (codes.c) and the resonance check
+ * (resonance.c).  Every default taken is written into the assumptions.
+ *
+ * Ref: [HRB1959] design procedure and "probable combinations" (DOMAIN.md
+ * sections 1, 7); [HumarKashif1993] eq. (6), (12) and the design envelopes
+ * (DOMAIN.md sections 3, 5.1, 5.2); Rayleigh: the first mode with point
+ * masses M_j added, kinetic energy w^2 (1 + sum M_j phi_1(x_j)^2) q^2 / 2
+ * against unchanged strain energy w1^2 q^2 / 2 (mass-normalised phi_1),
+ * an upper bound of the true loaded frequency decrease's complement.
+ */
+#include "bridgedyn/design.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bridgedyn/influence.h"
+#include "bridgedyn/moving_force.h"
+#include "bridgedyn/response.h"
+#include "bridgedyn/road.h"
+#include "bridgedyn/vbi.h"
+
+#ifdef BD_HAVE_OPENMP
+#include <omp.h>
+#endif
+
+/* Bounce frequency of the fallback sprung axle [Hz]: the seed 000 24 kip
+ * sprung axle (DOMAIN.md V-F3, f1 = 1.27-1.28 Hz). */
+#define BD_DESIGN_AXLE_FREQUENCY 1.28
+
+static const char *const probability_names[BD_DESIGN_N_PROBABILITIES] = {
+    "p_free_in_phase",        "p_oscillating",       "p_oscillating_in_phase",
+    "p_obstruction_both_lanes", "p_obstruction_middle_fifth", "acceptance_threshold",
+    "pulsating_fraction",     "p_combination_in_phase"};
+
+const char *bd_design_probability_name(size_t k) {
+  return k < BD_DESIGN_N_PROBABILITIES ? probability_names[k] : NULL;
+}
+
+bd_design_options bd_design_options_default(void) {
+  bd_design_options o;
+  memset(&o, 0, sizeof o);
+  o.axle = bd_vehicle_empty();
+  return o;
+}
+
+bd_design_result *bd_design_result_alloc(void) { return calloc(1, sizeof(bd_design_result)); }
+
+void bd_design_result_free(bd_design_result *r) { free(r); }
+
+double bd_design_loaded_frequency(double f1, const double *mass, const double *phi1, size_t n) {
+  double added = 0.0;
+  for (size_t j = 0; j < n; j++) added += mass[j] * phi1[j] * phi1[j];
+  return f1 / sqrt(1.0 + added);
+}
+
+size_t bd_design_speeds(const bd_model *md, double *v, int *defaulted) {
+  const bd_design_spec *d = &md->design;
+  *defaulted = d->n_speeds == 0;
+  if (d->n_speeds) {
+    memcpy(v, d->speed, d->n_speeds * sizeof *v);
+    return d->n_speeds;
+  }
+  size_t n = md->speeds.n;
+  if (n <= BD_DESIGN_DEFAULT_SPEEDS) {
+    memcpy(v, md->speeds.v, n * sizeof *v);
+    return n;
+  }
+  /* first, last and evenly between (by index; the sweep is ascending) */
+  for (size_t k = 0; k < BD_DESIGN_DEFAULT_SPEEDS; k++) {
+    size_t i = (size_t)lround((double)k * (double)(n - 1) / (BD_DESIGN_DEFAULT_SPEEDS - 1));
+    v[k] = md->speeds.v[i];
+  }
+  return BD_DESIGN_DEFAULT_SPEEDS;
+}
+
+/* ------------------------------------------------------------------------ */
+/* small helpers                                                             */
+
+static void assume(bd_design_result *r, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+static void assume(bd_design_result *r, const char *fmt, ...) {
+  if (r->n_assumptions >= BD_DESIGN_MAX_ASSUMPTIONS) return;
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(r->assumption[r->n_assumptions++], BD_DESIGN_TEXT, fmt, ap);
+  va_end(ap);
+}
+
+static const bd_provision *find_prov(const bd_design_options *o, const char *id) {
+  for (size_t i = 0; i < o->n_prov; i++)
+    if (o->prov[i] && strcmp(o->prov[i]->id, id) == 0) return o->prov[i];
+  return NULL;
+}
+
+static bd_modes_params modes_params(const bd_model *md) {
+  bd_modes_params p = bd_modes_params_default();
+  if (md->analysis.n_modes) p.n_modes = md->analysis.n_modes;
+  if (md->analysis.elements_per_span) p.elements_per_span = md->analysis.elements_per_span;
+  p.method = (bd_modes_method)md->analysis.modes_method;
+  return p;
+}
+
+static bd_response_params response_params(const bd_model *md) {
+  bd_response_params p = bd_response_params_default();
+  if (md->analysis.sections_per_span) p.sections_per_span = md->analysis.sections_per_span;
+  if (md->analysis.elements_per_span) p.elements_per_span = md->analysis.elements_per_span;
+  return p;
+}
+
+static bd_mf_params mf_params(const bd_analysis *a) {
+  bd_mf_params p = bd_mf_params_default();
+  if (a->dt > 0) p.dt = a->dt;
+  if (a->steps_per_crossing > 0) p.steps_per_crossing = a->steps_per_crossing;
+  if (a->mode_fraction > 0) p.mode_fraction = a->mode_fraction;
+  p.free_vibration_time = a->free_vibration_time;
+  return p;
+}
+
+/* ------------------------------------------------------------------------ */
+/* step 1: frequency                                                         */
+
+static size_t longest_span(const bd_bridge *b) {
+  size_t k = 0;
+  for (size_t i = 1; i < b->n_spans; i++)
+    if (b->span[i] > b->span[k] * (1.0 + 1e-12)) k = i;
+  return k;
+}
+
+/* The design vehicle at the position of its largest static midspan moment,
+ * and the Rayleigh loaded frequency. */
+static bd_status loaded_frequency(const bd_model *md, const bd_modes *m, bd_design_frequency *f,
+                                  bd_error *err) {
+  const bd_bridge *b = &md->bridge;
+  const bd_force_vehicle *v = &md->vehicle;
+  f->x_midspan = bd_bridge_support_x(b, f->ref_span) + 0.5 * f->ref_L;
+  bd_influence *il = NULL;
+  bd_status st = bd_influence_alloc(b, BD_RESP_MOMENT, &f->x_midspan, 1,
+                                    md->analysis.elements_per_span, &il, err);
+  if (st != BD_OK) return st;
+  bd_extreme e = bd_influence_extreme(il, 0, v->load, v->offset, v->n_axles, 0.0);
+  bd_influence_free(il);
+  f->front_position = e.front_max;
+  size_t nm = bd_modes_count(m);
+  double *phi = malloc(nm * sizeof *phi);
+  if (!phi) return bd_error_set(err, BD_ERR_NOMEM, "bd_design_run", "out of memory");
+  double L = bd_bridge_length(b);
+  f->n_axles_on = 0;
+  for (size_t j = 0; j < v->n_axles; j++) {
+    double x = e.front_max - v->offset[j];
+    if (x < 0.0 || x > L) continue;
+    bd_modes_eval(m, x, phi, NULL, NULL);
+    size_t k = f->n_axles_on++;
+    f->axle_x[k] = x;
+    f->axle_mass[k] = v->load[j] / BD_VEHICLE_GRAVITY;
+    f->axle_phi1[k] = phi[0];
+  }
+  free(phi);
+  f->added = 0.0;
+  for (size_t k = 0; k < f->n_axles_on; k++) f->added += f->axle_mass[k] * f->axle_phi1[k] * f->axle_phi1[k];
+  f->f_loaded = bd_design_loaded_frequency(f->f1, f->axle_mass, f->axle_phi1, f->n_axles_on);
+  return BD_OK;
+}
+
+static bd_status step_frequency(const bd_model *md, const bd_design_options *o, const bd_modes *m,
+                                bd_design_result *r, bd_error *err) {
+  bd_design_frequency *f = &r->frequency;
+  f->modes_method = (int)bd_modes_method_used(m);
+  f->n_modes = bd_modes_count(m) < BD_DESIGN_MAX_MODES ? bd_modes_count(m) : BD_DESIGN_MAX_MODES;
+  for (size_t i = 0; i < f->n_modes; i++) f->frequency[i] = bd_modes_frequency(m, i);
+  f->f1 = f->frequency[0];
+  f->ref_span = longest_span(&md->bridge);
+  f->ref_L = md->bridge.span[f->ref_span];
+  const bd_segment *seg = bd_bridge_segment_at(&md->bridge,
+                                               bd_bridge_support_x(&md->bridge, f->ref_span) +
+                                                   0.5 * f->ref_L);
+  f->ref_mass = seg->mass * f->ref_L;
+  bd_status st = bd_freqcheck_compute(&md->bridge, f->f1, find_prov(o, "en1991-2.freq-limits"),
+                                      find_prov(o, "en1991-2.n0-deflection"),
+                                      find_prov(o, "en1991-1-4.f2"), &f->check, err);
+  if (st != BD_OK) return st;
+  f->outside_band = f->check.has_band && f->check.band_in_range && !f->check.within_band;
+  if (md->bridge.n_spans > 1)
+    assume(r, "reference span: the longest span (span %zu, %.4g m) for the 1959 method, the "
+              "codes, the obstruction position and the Humar-Kashif parameters",
+           f->ref_span + 1, f->ref_L);
+  assume(r, "loaded frequency: Rayleigh estimate f1 / sqrt(1 + sum M_j phi_1(x_j)^2), the "
+            "design vehicle (first vehicle's static axle loads / g) at the position of its "
+            "largest static midspan moment of the reference span, first mode unchanged");
+  return loaded_frequency(md, m, f, err);
+}
+
+/* ------------------------------------------------------------------------ */
+/* steps 2-3: the single-axle effects by simulation                          */
+
+typedef enum {
+  JOB_ROLLING = 0, /* moving force: one axle_load */
+  JOB_STILL,       /* design axle, flat road, A_v = 0 */
+  JOB_BOUNCE_POS,  /* A_v = +fraction */
+  JOB_BOUNCE_NEG,  /* A_v = -fraction */
+  JOB_PLANK,       /* over the plank (+ position index) */
+  JOB_ENVELOPE     /* Humar-Kashif sprung mass (phi index) */
+} job_kind;
+
+typedef struct {
+  job_kind kind;
+  size_t speed_index; /* into the design speeds */
+  size_t index;       /* plank position or phi index */
+  double speed;       /* [m/s] */
+  double daf;         /* deflection DAF [-] (result) */
+  size_t losses;      /* contact losses (result) */
+  bd_status st;
+  bd_error err;
+} job;
+
+typedef struct {
+  const bd_model *md;
+  const bd_modes *m;
+  bd_vehicle axle;                     /* design axle */
+  bd_road *flat;                       /* flat road with the design extent */
+  bd_road *plank[BD_DESIGN_PLANK_POSITIONS];
+  double axle_load;                    /* [N] */
+  double fraction;                     /* A_v */
+  bd_vbi_params vp_road;               /* runs on the design road */
+  bd_vbi_params vp_flat;               /* envelope runs (no road) */
+  bd_mf_params mf;
+  bd_response_params rp;
+  double env_mass;                     /* Humar-Kashif vehicle mass [kg] */
+  double env_phi[BD_DESIGN_HK_POINTS];
+  double f1;
+} job_ctx;
+
+static bd_status run_vbi(const job_ctx *c, bd_response *resp, const bd_vehicle *v,
+                         const bd_road *road, const bd_vbi_params *p, double speed, double av,
+                         job *j) {
+  bd_vbi_vehicle veh = bd_vbi_vehicle_default(v);
+  veh.speed = speed;
+  veh.initial_bounce = av;
+  bd_vbi_result res;
+  bd_status st = bd_vbi_run(c->m, resp, road, &veh, 1, p, NULL, NULL, &res, &j->err);
+  if (st == BD_OK) {
+    j->daf = res.daf.daf_deflection;
+    j->losses = res.n_contact_loss;
+  }
+  return st;
+}
+
+static bd_status run_mf(const job_ctx *c, bd_response *resp, double force, double speed, job *j) {
+  double offset = 0.0;
+  bd_mf_result res;
+  bd_status st = bd_moving_force_run(c->m, resp, &force, &offset, 1, speed, &c->mf, NULL, NULL,
+                                     &res, &j->err);
+  if (st == BD_OK) j->daf = res.daf.daf_deflection;
+  return st;
+}
+
+static bd_status run_job(const job_ctx *c, bd_response *resp, job *j) {
+  switch (j->kind) {
+  case JOB_ROLLING:
+    return run_mf(c, resp, c->axle_load, j->speed, j);
+  case JOB_STILL:
+    return run_vbi(c, resp, &c->axle, c->flat, &c->vp_road, j->speed, 0.0, j);
+  case JOB_BOUNCE_POS:
+    return run_vbi(c, resp, &c->axle, c->flat, &c->vp_road, j->speed, c->fraction, j);
+  case JOB_BOUNCE_NEG:
+    return run_vbi(c, resp, &c->axle, c->flat, &c->vp_road, j->speed, -c->fraction, j);
+  case JOB_PLANK:
+    return run_vbi(c, resp, &c->axle, c->plank[j->index], &c->vp_road, j->speed, 0.0, j);
+  case JOB_ENVELOPE: {
+    double phi = c->env_phi[j->index];
+    /* phi = 0: a spring of zero stiffness carries the weight as a constant
+     * force (the moving-force limit of the sprung mass) */
+    if (phi <= 0.0) return run_mf(c, resp, c->env_mass * BD_VEHICLE_GRAVITY, j->speed, j);
+    bd_vehicle v;
+    bd_status st = bd_vehicle_sprung_mass(c->env_mass, phi * c->f1, 0.0, &v, &j->err);
+    if (st != BD_OK) return st;
+    return run_vbi(c, resp, &v, NULL, &c->vp_flat, j->speed, 0.0, j);
+  }
+  }
+  return bd_error_set(&j->err, BD_ERR_INTERNAL, "bd_design_run", "unknown job %d", (int)j->kind);
+}
+
+/* All jobs, in parallel; each thread owns its bd_response.  The first
+ * failed job (lowest index) gives the error. */
+static bd_status run_jobs(const job_ctx *c, job *jobs, size_t n, int threads, bd_error *err) {
+#ifdef BD_HAVE_OPENMP
+  if (threads > 0) omp_set_num_threads(threads);
+#else
+  (void)threads;
+#endif
+#pragma omp parallel
+  {
+    bd_response *resp = NULL;
+    bd_error aerr;
+    bd_error_init(&aerr);
+    bd_status ast = bd_response_alloc(c->m, &c->rp, NULL, 0, &resp, &aerr);
+#pragma omp for schedule(dynamic)
+    for (long k = 0; k < (long)n; k++) {
+      job *j = &jobs[k];
+      bd_error_init(&j->err);
+      if (ast != BD_OK) {
+        j->st = ast;
+        j->err = aerr;
+        continue;
+      }
+      j->st = run_job(c, resp, j);
+    }
+    bd_response_free(resp);
+  }
+  for (size_t k = 0; k < n; k++)
+    if (jobs[k].st != BD_OK) {
+      *err = jobs[k].err;
+      return jobs[k].st;
+    }
+  return BD_OK;
+}
+
+/* The single design axle: the library vehicle, or a sprung mass. */
+static bd_status design_axle(const bd_model *md, const bd_design_options *o, double axle_load,
+                             bd_vehicle *axle, bd_design_result *r, bd_error *err) {
+  const bd_design_spec *d = &md->design;
+  if (o->has_axle && !d->has_vehicle_frequency) {
+    *axle = o->axle;
+    assume(r, "single axle of E3/E4: library vehicle %s (%s)",
+           d->axle_vehicle[0] ? d->axle_vehicle : BD_DESIGN_AXLE_ID, o->axle_name);
+    return BD_OK;
+  }
+  double f = d->has_vehicle_frequency ? d->vehicle_frequency : BD_DESIGN_AXLE_FREQUENCY;
+  if (!d->has_vehicle_frequency)
+    assume(r, "single axle of E3/E4: sprung mass of the axle load / g at %.3g Hz (seed 000 "
+              "24 kip sprung axle), no library vehicle given", f);
+  else
+    assume(r, "single axle of E3/E4: sprung mass of the axle load / g at the given %.4g Hz, "
+              "undamped, rigid tyre", f);
+  return bd_vehicle_sprung_mass(axle_load / BD_VEHICLE_GRAVITY, f, 0.0, axle, err);
+}
+
+/* Flat and plank roads of the design runs (short approach, features in the
+ * middle fifth of the reference span). */
+static bd_status design_roads(const bd_model *md, job_ctx *c, bd_design_method *dm,
+                              const bd_design_frequency *f, bd_error *err) {
+  bd_road_params rp = bd_road_params_default();
+  rp.bridge_length = bd_bridge_length(&md->bridge);
+  rp.approach_length = BD_DESIGN_APPROACH;
+  bd_status st = bd_road_build(&rp, 0, &c->flat, err);
+  double x0 = bd_bridge_support_x(&md->bridge, f->ref_span);
+  for (size_t k = 0; st == BD_OK && k < BD_DESIGN_PLANK_POSITIONS; k++) {
+    /* the board from 0.4 L to 0.6 L (minus its length), evenly */
+    double frac = 0.4 + 0.2 * (double)k / (BD_DESIGN_PLANK_POSITIONS - 1);
+    double start = x0 + frac * f->ref_L - (k + 1 == BD_DESIGN_PLANK_POSITIONS ? 0.0508 : 0.0);
+    dm->plank_position[k] = start;
+    bd_road_feature feat = bd_road_feature_plank_hub(start, dm->wheel_radius);
+    bd_road_params pp = rp;
+    pp.features = &feat;
+    pp.n_features = 1;
+    st = bd_road_build(&pp, 0, &c->plank[k], err);
+  }
+  return st;
+}
+
+static size_t add_jobs(job *jobs, size_t n, job_kind kind, size_t is, double v, size_t count) {
+  for (size_t k = 0; k < count; k++) {
+    memset(&jobs[n], 0, sizeof jobs[n]);
+    jobs[n].kind = kind;
+    jobs[n].speed_index = is;
+    jobs[n].index = k;
+    jobs[n].speed = v;
+    n++;
+  }
+  return n;
+}
+
+/* Per speed: the simulated effects, the split of E1 + E2 and the closed forms. */
+static void collect_speed(const bd_model *md, const job_ctx *c, const job *jobs, size_t n,
+                          bd_design_method *dm, size_t is, double N, double f1, double L) {
+  bd_design_effect_speed *e = &dm->at[is];
+  for (size_t k = 0; k < n; k++) {
+    const job *j = &jobs[k];
+    if (j->speed_index != is) continue;
+    if (j->kind == JOB_ROLLING) e->daf_rolling = j->daf;
+    if (j->kind == JOB_STILL) e->daf_still = j->daf;
+    if (j->kind == JOB_BOUNCE_POS) e->daf_bounce_pos = j->daf;
+    if (j->kind == JOB_BOUNCE_NEG) e->daf_bounce_neg = j->daf;
+    if (j->kind == JOB_PLANK) {
+      e->daf_plank[j->index] = j->daf;
+      e->plank_losses += j->losses;
+    }
+  }
+  e->n = bd_method1959_load_frequency(e->speed, L);
+  e->rolling_pct = fmax(0.0, 100.0 * (e->daf_rolling - 1.0));
+  bd_method1959_dynamics dy = {L, e->speed, f1, md->bridge.damping_ratio, N};
+  bd_error ignore;
+  bd_error_init(&ignore);
+  e->e1_closed_ok = bd_method1959_effects_closed_form(&dy, &dm->params, &e->closed, &ignore) == BD_OK;
+  if (!e->e1_closed_ok) memset(&e->closed, 0, sizeof e->closed);
+  e->closed.pct[BD_M1959_OBSTRUCTION] = 0.0; /* no closed form */
+  e->e1_pct = e->e1_closed_ok ? fmin(e->closed.pct[BD_M1959_FORCED], e->rolling_pct) : 0.0;
+  e->e2_pct = e->rolling_pct - e->e1_pct;
+  double bounce = fmax(e->daf_bounce_pos, e->daf_bounce_neg);
+  e->e3_pct = fmax(0.0, 100.0 * (bounce - e->daf_still));
+  double plank = 0.0;
+  for (size_t k = 0; k < BD_DESIGN_PLANK_POSITIONS; k++) plank = fmax(plank, e->daf_plank[k]);
+  e->e4_pct = fmax(0.0, 100.0 * (plank - e->daf_still));
+  (void)c;
+}
+
+/* The 1959 parameters: rules/codes/hrb1959.json (or the paper's defaults),
+ * then the input's overrides. */
+static bd_status method_params(const bd_model *md, const bd_design_options *o,
+                               bd_design_result *r, bd_method1959_params *p, bd_error *err) {
+  const bd_provision *pr[5] = {
+      find_prov(o, BD_METHOD1959_ID_PROBABILITIES), find_prov(o, BD_METHOD1959_ID_COMBINATIONS),
+      find_prov(o, BD_METHOD1959_ID_TRAFFIC), find_prov(o, BD_METHOD1959_ID_ABSORPTION),
+      find_prov(o, BD_METHOD1959_ID_LOADING)};
+  bd_status st = BD_OK;
+  if (pr[0] && pr[1] && pr[2] && pr[3] && pr[4]) {
+    st = bd_method1959_params_from_rules(pr[0], pr[1], pr[2], pr[3], pr[4], p, err);
+    if (st != BD_OK) return st;
+  } else {
+    *p = bd_method1959_params_default();
+    assume(r, "1959 method: the method-1959.* provisions are not in the rules given; the "
+              "paper's values built into the program are used");
+  }
+  const bd_design_spec *d = &md->design;
+  double *slot[BD_DESIGN_N_PROBABILITIES] = {
+      &p->p_free_in_phase,          &p->p_oscillating,       &p->p_oscillating_in_phase,
+      &p->p_obstruction_both_lanes, &p->p_obstruction_middle_fifth, &p->acceptance_threshold,
+      &p->pulsating_fraction,       &p->p_combination_in_phase};
+  int any = 0;
+  for (size_t k = 0; k < BD_DESIGN_N_PROBABILITIES; k++)
+    if (d->has_probability[k]) {
+      *slot[k] = d->probability[k];
+      any = 1;
+    }
+  if (!any)
+    assume(r, "1959 probabilities: the paper's values of rules/codes/hrb1959.json "
+              "(method-1959.probabilities, method-1959.combinations)");
+  if (d->n_axles) p->max_axles = d->n_axles;
+  else
+    assume(r, "1959 enumeration: up to %zu axles per effect (rules max_axles)", p->max_axles);
+  if (md->lanes.given) {
+    p->n_lanes = md->lanes.n_lanes;
+  } else {
+    assume(r, "lanes: not given; the 1959 design loading on %zu lanes (method-1959.loading), "
+              "the paper's two-lane bridge", p->n_lanes);
+  }
+  assume(r, "design live load of r(L) and p_full(L): H20-S16 truck or lane loading, whichever "
+            "governs (method-1959.loading)");
+  st = bd_method1959_params_check(p, err);
+  return st;
+}
+
+/* Which effect comes from where, and the enumeration. */
+static bd_status evaluate_method(const bd_model *md, bd_design_result *r, bd_error *err) {
+  bd_design_method *dm = &r->method;
+  const bd_design_spec *d = &md->design;
+  static const char *const label[BD_M1959_N_EFFECTS] = {"E1", "E2", "E3", "E4"};
+  for (size_t e = 0; e < BD_M1959_N_EFFECTS; e++) {
+    dm->overridden[e] = d->has_effect[e];
+    dm->used.pct[e] = d->has_effect[e] ? d->effect_pct[e] : dm->computed.pct[e];
+    if (!d->has_effect[e])
+      assume(r, "%s (%s): computed by the simulation core, the largest over the design speeds",
+             label[e], bd_method1959_effect_name((bd_method1959_effect)e));
+  }
+  bd_method1959_input in;
+  memset(&in, 0, sizeof in);
+  in.span = r->frequency.ref_L;
+  in.effects = dm->used;
+  in.has_r = d->has_r;
+  in.r = d->r;
+  in.has_p_full = d->has_p_full;
+  in.p_full = d->p_full;
+  in.has_absorption = d->has_absorption;
+  in.absorption = d->absorption;
+  in.n_axles = dm->params.max_axles;
+  if (!d->has_r) assume(r, "r(L): computed from exact influence lines of a simple span of the reference span length");
+  if (!d->has_p_full)
+    assume(r, "p_full(L): the traffic model of method-1959.traffic (binomial, heavy fraction %.3g)",
+           dm->params.heavy_fraction);
+  if (!d->has_absorption)
+    assume(r, "absorption of E3 by other vehicles: the table of method-1959.absorption");
+  bd_status st = bd_method1959_evaluate(&in, &dm->params, &dm->method, err);
+  if (st == BD_OK) dm->allowance_factor = 1.0 + dm->method.allowance_pct / 100.0;
+  return st;
+}
+
+/* Largest over the speeds of each computed effect and closed form. */
+static void effect_maxima(bd_design_method *dm) {
+  for (size_t e = 0; e < BD_M1959_N_EFFECTS; e++) {
+    dm->computed.pct[e] = 0.0;
+    dm->closed_max.pct[e] = 0.0;
+    dm->computed_speed[e] = 0;
+  }
+  for (size_t is = 0; is < dm->n_speeds; is++) {
+    const bd_design_effect_speed *a = &dm->at[is];
+    double v[BD_M1959_N_EFFECTS] = {a->e1_pct, a->e2_pct, a->e3_pct, a->e4_pct};
+    for (size_t e = 0; e < BD_M1959_N_EFFECTS; e++) {
+      if (v[e] > dm->computed.pct[e]) {
+        dm->computed.pct[e] = v[e];
+        dm->computed_speed[e] = is;
+      }
+      if (a->closed.pct[e] > dm->closed_max.pct[e]) dm->closed_max.pct[e] = a->closed.pct[e];
+    }
+  }
+}
