@@ -38,6 +38,10 @@ typedef struct {
   bd_daf first;               /* profile 0 in full (sections, times, statics) */
   double dt;                  /* step used (profile 0) [s] */
   size_t steps;
+  size_t n_contacts;          /* all axles of all vehicles, in order */
+  double static_force[BD_VBI_MAX_CONTACTS]; /* static tyre force per axle [N] */
+  double max_force[BD_VBI_MAX_CONTACTS];    /* largest dynamic tyre force per axle over
+                                               the profiles, while on the bridge [N] */
   double max_force_ratio;     /* largest tyre force / static, any axle, any profile */
   size_t max_force_axle;      /* contact index of it */
   size_t contact_losses;      /* all profiles together */

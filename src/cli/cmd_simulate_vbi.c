@@ -85,6 +85,14 @@ static void json_speed(bd_jdoc *d, bd_jnode *o, const bd_model *md, const bd_mod
   json_stats(d, st, "fdaf_moment", &s->fdaf_moment);
   cli_json_daf(d, bd_jdoc_add_object(d, o, "profile0"), &s->first);
   bd_jdoc_add_number(d, o, "max_axle_force_ratio", s->max_force_ratio);
+  bd_jnode *af = bd_jdoc_add_array(d, o, "axle_forces");
+  for (size_t c = 0; c < s->n_contacts; c++) {
+    bd_jnode *e = bd_jdoc_add_object(d, af, NULL);
+    bd_jdoc_add_int(d, e, "contact", (long)c);
+    bd_jdoc_add_number(d, e, "static", s->static_force[c]);
+    bd_jdoc_add_number(d, e, "max", s->max_force[c]);
+    bd_jdoc_add_number(d, e, "ratio", s->static_force[c] > 0 ? s->max_force[c] / s->static_force[c] : 0.0);
+  }
   bd_jdoc_add_int(d, o, "max_axle_force_contact", (long)s->max_force_axle);
   bd_jnode *cl = bd_jdoc_add_object(d, o, "contact_loss");
   bd_jdoc_add_int(d, cl, "count", (long)s->contact_losses);
@@ -156,7 +164,7 @@ typedef struct {
 static void hist_header(hist_ctx *c, const bd_vbi_state *s) {
   fprintf(c->f, "# bridgedyn time history (vehicle-bridge interaction): deflection [m] positive "
                 "down, moment [N m] sagging positive, tyre forces [N], vehicle DOFs [m or rad] "
-                "positive down / nose down\n");
+                "positive down / nose down, per vehicle: bounce and pitch of each body, then the hop of each axle\n");
   fprintf(c->f, "t_s,x_front_m,recording");
   for (size_t k = 0; k < c->n_out; k++) {
     double x = bd_response_section_x(s->resp, c->sec[k]);

@@ -19,6 +19,7 @@
  */
 #include "bridgedyn/design.h"
 
+#include <gsl/gsl_math.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -517,4 +518,263 @@ static void effect_maxima(bd_design_method *dm) {
       if (a->closed.pct[e] > dm->closed_max.pct[e]) dm->closed_max.pct[e] = a->closed.pct[e];
     }
   }
+}
+
+/* Steps 2-3 and the Humar-Kashif envelope: one batch of independent runs. */
+static bd_status step_method(const bd_model *md, const bd_design_options *o, const bd_modes *m,
+                             bd_design_result *r, bd_error *err) {
+  bd_design_method *dm = &r->method;
+  const bd_design_frequency *f = &r->frequency;
+  bd_status st = method_params(md, o, r, &dm->params, err);
+  if (st != BD_OK) return st;
+  double v[BD_DESIGN_MAX_SPEEDS];
+  int defaulted = 0;
+  dm->n_speeds = bd_design_speeds(md, v, &defaulted);
+  if (defaulted)
+    assume(r, "design speeds: not given; %zu speeds of $.speeds (first, last, evenly between)",
+           dm->n_speeds);
+  r->design_speed_min = v[0];
+  r->design_speed_max = v[dm->n_speeds - 1];
+  dm->axle_load = dm->params.axle_load;
+  dm->pulsating_fraction = dm->params.pulsating_fraction;
+  dm->wheel_radius = md->design.has_wheel_radius ? md->design.wheel_radius : BD_DESIGN_WHEEL_RADIUS;
+  if (!md->design.has_wheel_radius)
+    assume(r, "E4 obstruction: 1 x 2 in board, idealised hub path of a wheel of radius %.3g m, "
+              "at %d places in the middle fifth of the reference span", dm->wheel_radius,
+           BD_DESIGN_PLANK_POSITIONS);
+  job_ctx c;
+  memset(&c, 0, sizeof c);
+  c.md = md;
+  c.m = m;
+  c.f1 = f->f1;
+  c.axle_load = dm->axle_load;
+  c.fraction = dm->pulsating_fraction;
+  c.mf = mf_params(&md->analysis);
+  c.rp = response_params(md);
+  c.vp_flat = bd_sim_vbi_params(md);
+  c.vp_road = c.vp_flat;
+  c.vp_road.approach_length = BD_DESIGN_APPROACH;
+  c.vp_road.road_resolution = BD_DESIGN_PLANK_RESOLUTION;
+  st = design_axle(md, o, dm->axle_load, &c.axle, r, err);
+  if (st == BD_OK) st = bd_vehicle_check(&c.axle, "design.axle", err);
+  if (st != BD_OK) return st;
+  dm->axle_mass = bd_vehicle_mass(&c.axle);
+  dm->vehicle_frequency = bd_vehicle_bounce_omega(&c.axle, 0) / (2.0 * M_PI);
+  /* Humar-Kashif: the design vehicle as one sprung mass */
+  bd_design_envelope *env = &r->envelope;
+  for (size_t j = 0; j < md->vehicle.n_axles; j++) env->vehicle_mass += md->vehicle.load[j];
+  env->vehicle_mass /= BD_VEHICLE_GRAVITY;
+  env->kappa = env->vehicle_mass / f->ref_mass;
+  env->speed = r->design_speed_max;
+  env->alpha = env->speed / (2.0 * f->ref_L * f->f1);
+  env->s_over_l = 0.0;
+  c.env_mass = env->vehicle_mass;
+  for (size_t k = 0; k < BD_DESIGN_HK_POINTS; k++)
+    c.env_phi[k] = env->phi[k] = BD_DESIGN_HK_PHI_MAX * (double)k / (BD_DESIGN_HK_POINTS - 1);
+  size_t per_speed = 4 + BD_DESIGN_PLANK_POSITIONS;
+  size_t n_jobs = dm->n_speeds * per_speed + BD_DESIGN_HK_POINTS;
+  job *jobs = calloc(n_jobs, sizeof *jobs);
+  if (!jobs) return bd_error_set(err, BD_ERR_NOMEM, "bd_design_run", "out of memory");
+  st = design_roads(md, &c, dm, f, err);
+  size_t n = 0;
+  for (size_t is = 0; is < dm->n_speeds; is++) {
+    dm->at[is].speed = v[is];
+    n = add_jobs(jobs, n, JOB_ROLLING, is, v[is], 1);
+    n = add_jobs(jobs, n, JOB_STILL, is, v[is], 1);
+    n = add_jobs(jobs, n, JOB_BOUNCE_POS, is, v[is], 1);
+    n = add_jobs(jobs, n, JOB_BOUNCE_NEG, is, v[is], 1);
+    n = add_jobs(jobs, n, JOB_PLANK, is, v[is], BD_DESIGN_PLANK_POSITIONS);
+  }
+  n = add_jobs(jobs, n, JOB_ENVELOPE, BD_DESIGN_MAX_SPEEDS, env->speed, BD_DESIGN_HK_POINTS);
+  if (st == BD_OK) st = run_jobs(&c, jobs, n, o->threads, err);
+  if (st == BD_OK) {
+    for (size_t is = 0; is < dm->n_speeds; is++)
+      collect_speed(md, &c, jobs, n, dm, is, dm->vehicle_frequency, f->f1, f->ref_L);
+    for (size_t k = 0; k < n; k++)
+      if (jobs[k].kind == JOB_ENVELOPE) env->daf[jobs[k].index] = jobs[k].daf;
+    env->envelope = 0.0;
+    for (size_t k = 0; k < BD_DESIGN_HK_POINTS; k++)
+      if (env->daf[k] > env->envelope) {
+        env->envelope = env->daf[k];
+        env->phi_at = env->phi[k];
+      }
+    effect_maxima(dm);
+  }
+  free(jobs);
+  bd_road_free(c.flat);
+  for (size_t k = 0; k < BD_DESIGN_PLANK_POSITIONS; k++) bd_road_free(c.plank[k]);
+  if (st == BD_OK) {
+    assume(r, "E3 oscillating axle: initial bounce A_v = +-%.3g (pulsating force over the spring "
+              "load, seed 001 eq. (12)), the larger of the two signs, minus the run with A_v = 0",
+           dm->pulsating_fraction);
+    assume(r, "Humar-Kashif envelope: the design vehicle as one undamped sprung mass "
+              "(kappa = %.4g), alpha at the highest design speed, %d values of phi in [0, %.3g]",
+           env->kappa, BD_DESIGN_HK_POINTS, BD_DESIGN_HK_PHI_MAX);
+    st = evaluate_method(md, r, err);
+  }
+  return st;
+}
+
+/* The simulated DAF statistics: bd_sim_run with the user's vehicles, speeds, road. */
+static bd_status step_simulation(const bd_model *md, const bd_design_options *o,
+                                 const bd_modes *m, bd_design_result *r, bd_error *err) {
+  bd_sim_speed *res = calloc(md->speeds.n, sizeof *res);
+  if (!res) return bd_error_set(err, BD_ERR_NOMEM, "bd_design_run", "out of memory");
+  bd_sim_options so = bd_sim_options_default();
+  so.threads = o->threads;
+  so.response = response_params(md);
+  bd_sim_summary sum;
+  bd_status st = bd_sim_run(md, m, &so, res, &sum, err);
+  if (st == BD_OK) {
+    bd_design_simulation *s = &r->simulation;
+    s->n_speeds = md->speeds.n;
+    s->n_profiles = res[0].n_profiles;
+    s->k = md->analysis.characteristic_k;
+    s->daf_mean = res[sum.i_moment].daf_moment.mean;
+    s->speed_mean = res[sum.i_moment].speed;
+    s->daf_char = res[sum.i_characteristic].daf_moment.characteristic;
+    s->sd_char = res[sum.i_characteristic].daf_moment.sd;
+    s->speed_char = res[sum.i_characteristic].speed;
+    s->critical_speed = res[sum.i_critical].speed;
+    s->daf_deflection = res[sum.i_critical].daf_deflection.mean;
+    bd_design_members *mb = &r->members;
+    for (size_t k = 0; k < md->speeds.n; k++) {
+      s->contact_losses += res[k].contact_losses;
+      if (res[k].first.daf_reaction > mb->daf_reaction) {
+        mb->daf_reaction = res[k].first.daf_reaction;
+        mb->speed_reaction = res[k].speed;
+      }
+    }
+    mb->daf_moment = s->daf_mean;
+    if (!md->road.given) assume(r, "road: not given; the simulated DAF is for a smooth deck");
+  }
+  free(res);
+  return st;
+}
+
+/* Step 4 ([HRB1959] design procedure, step 4; DOMAIN.md section 1). */
+static void step_members(const bd_model *md, bd_design_result *r) {
+  bd_design_members *mb = &r->members;
+  snprintf(mb->note, sizeof mb->note,
+           "The allowance %.3g%% (factor %.4f) applies to the midspan and quarter-point "
+           "moments of simple spans of rolled shapes and plate girders, where the dynamic stress "
+           "increase follows the increase of centreline deflection. It is NOT good for end shear "
+           "on long spans nor for truss web members ([HRB1959] step 4): check those separately; "
+           "the simulated support reaction (end shear) DAF is %.4f.%s",
+           r->method.method.allowance_pct, r->method.allowance_factor, mb->daf_reaction,
+           md->bridge.n_spans > 1 ? " Continuous spans: the 1959 relation was derived for simple "
+                                    "spans; apply it to the positive span moments with judgement."
+                                  : "");
+}
+
+/* The comparison with the codes: three method rows passed in. */
+static bd_status step_codes(const bd_model *md, const bd_design_options *o, bd_design_result *r,
+                            bd_error *err) {
+  bd_codes_input *in = &r->codes_input;
+  bd_codes_input_default(in);
+  const bd_bridge *b = &md->bridge;
+  in->n_spans = b->n_spans < BD_CODES_MAX_SPANS ? b->n_spans : BD_CODES_MAX_SPANS;
+  for (size_t i = 0; i < in->n_spans; i++) in->span[i] = b->span[i];
+  in->ref_span = r->frequency.ref_span;
+  in->f1 = r->frequency.f1;
+  const bd_design_spec *d = &md->design;
+  if (d->material[0]) {
+    snprintf(in->material, sizeof in->material, "%s", d->material);
+  } else if (md->section[0].kind == BD_SECTION_COMPOSITE) {
+    snprintf(in->material, sizeof in->material, "composite");
+    assume(r, "material: not given; composite (from the section type)");
+  } else {
+    assume(r, "material: not given; material-dependent rows (JRA) not applicable");
+  }
+  in->n_axles = (int)md->vehicle.n_axles;
+  in->has_joint_distance = d->has_joint_distance;
+  in->joint_distance = d->joint_distance;
+  if (!d->has_joint_distance)
+    assume(r, "distance from an expansion joint: not given; EN 1991-2 dphi_fat not evaluated");
+  in->daf_effect = BD_CODES_EFFECT_MOMENT_POS;
+  const bd_design_simulation *s = &r->simulation;
+  in->has_daf = 1;
+  in->daf_char = s->daf_char;
+  in->has_daf_mean = 1;
+  in->daf_mean = s->daf_mean;
+  snprintf(in->daf_label, sizeof in->daf_label, "mean + %.3g sigma", s->k);
+  bd_codes_extra *x = in->extra;
+  snprintf(x[0].name, sizeof x[0].name, "1959 method");
+  x[0].value = r->method.allowance_factor;
+  snprintf(x[0].source, sizeof x[0].source, "[HRB1959] seed 000, DOMAIN.md section 7");
+  x[0].compare = 1;
+  snprintf(x[1].name, sizeof x[1].name, "Humar-Kashif envelope");
+  x[1].value = r->envelope.envelope;
+  snprintf(x[1].source, sizeof x[1].source,
+           "[HumarKashif1993] seed 001, alpha %.3g, kappa %.3g, max at phi %.2f",
+           r->envelope.alpha, r->envelope.kappa, r->envelope.phi_at);
+  x[1].compare = 1;
+  snprintf(x[2].name, sizeof x[2].name, "simulation (mean + %.3g sigma)", s->k);
+  x[2].value = s->daf_char;
+  snprintf(x[2].source, sizeof x[2].source, "bd_sim_run: %zu speeds x %zu profiles",
+           s->n_speeds, s->n_profiles);
+  x[2].compare = 0;
+  in->n_extra = 3;
+  return bd_codes_compare(in, o->prov, o->n_prov, &r->codes, err);
+}
+
+/* Vehicle axle spacings of the design vehicle (distinct, > 0). */
+static size_t axle_spacings(const bd_force_vehicle *v, double *s, size_t max) {
+  size_t n = 0;
+  for (size_t j = 1; j < v->n_axles && n < max; j++) {
+    double d = v->offset[j] - v->offset[j - 1];
+    int seen = 0;
+    for (size_t k = 0; k < n; k++) seen |= fabs(s[k] - d) <= 1e-6 * d;
+    if (d > 0.0 && !seen) s[n++] = d;
+  }
+  return n;
+}
+
+static bd_status step_resonance(const bd_model *md, const bd_design_options *o,
+                                bd_design_result *r, bd_error *err) {
+  bd_resonance_input *in = &r->resonance_input;
+  bd_resonance_input_default(in);
+  const bd_design_frequency *f = &r->frequency;
+  in->n_freq = f->n_modes < BD_RES_MAX_FREQ ? f->n_modes : BD_RES_MAX_FREQ;
+  for (size_t i = 0; i < in->n_freq; i++) in->freq[i] = f->frequency[i];
+  const bd_bridge *b = &md->bridge;
+  in->n_spans = b->n_spans < BD_RES_MAX_SPANS ? b->n_spans : BD_RES_MAX_SPANS;
+  for (size_t i = 0; i < in->n_spans; i++) in->span[i] = b->span[i];
+  in->v_min = fmin(md->speeds.v[0], r->design_speed_min);
+  in->v_max = fmax(md->speeds.v[md->speeds.n - 1], r->design_speed_max);
+  const bd_design_spec *d = &md->design;
+  in->n_features = d->n_features < BD_RES_MAX_FEATURES ? d->n_features : BD_RES_MAX_FEATURES;
+  for (size_t k = 0; k < in->n_features; k++) {
+    snprintf(in->feature[k].name, sizeof in->feature[k].name, "%s", d->feature[k].name);
+    in->feature[k].spacing = d->feature[k].spacing;
+  }
+  if (!d->n_features) assume(r, "deck features: none given (no floor-beam / joint spacing check)");
+  in->n_axle_spacings = axle_spacings(&md->vehicle, in->axle_spacing, BD_RES_MAX_AXLES);
+  in->pedestrians = d->pedestrians;
+  in->has_accel = d->has_peak_acceleration;
+  in->accel_peak = d->peak_acceleration;
+  if (!d->pedestrians) assume(r, "pedestrians: not carried (no footbridge comfort check)");
+  in->n_critical = 1;
+  in->critical_speed[0] = r->simulation.critical_speed;
+  return bd_resonance_check(in, o->prov, o->n_prov, &r->resonance, err);
+}
+
+bd_status bd_design_run(const bd_model *md, const bd_design_options *o, bd_design_result *out,
+                        bd_error *err) {
+  if (!md || !o || !out)
+    return bd_error_set(err, BD_ERR_INTERNAL, "bd_design_run", "NULL argument");
+  memset(out, 0, sizeof *out);
+  if (md->speeds.n == 0) return bd_error_set(err, BD_ERR_INPUT, "$.speeds", "no speeds given");
+  out->seed = (unsigned long)md->road.params.seed;
+  bd_modes_params mp = modes_params(md);
+  bd_modes *m = NULL;
+  bd_status st = bd_modes_solve(&md->bridge, &mp, &m, err);
+  if (st == BD_OK) st = step_frequency(md, o, m, out, err);
+  if (st == BD_OK) st = step_method(md, o, m, out, err);
+  if (st == BD_OK) st = step_simulation(md, o, m, out, err);
+  if (st == BD_OK) step_members(md, out);
+  if (st == BD_OK) st = step_codes(md, o, out, err);
+  if (st == BD_OK) st = step_resonance(md, o, out, err);
+  bd_modes_free(m);
+  return st;
 }

@@ -187,8 +187,12 @@ static bd_status reduce_speed(const bd_model *md, const task_slot *slots, size_t
   s->steps = t[0].res.steps;
   s->stopped = t[0].res.stopped;
   s->min_speed = t[0].res.min_speed;
+  s->n_contacts = t[0].res.n_contacts;
+  for (size_t c = 0; c < s->n_contacts; c++) s->static_force[c] = t[0].res.static_force[c];
   for (size_t p = 0; p < np; p++) {
     const bd_vbi_result *r = &t[p].res;
+    for (size_t c = 0; c < r->n_contacts && c < BD_VBI_MAX_CONTACTS; c++)
+      if (r->max_force[c] > s->max_force[c]) s->max_force[c] = r->max_force[c];
     for (size_t c = 0; c < r->n_contacts; c++)
       if (r->force_ratio[c] > s->max_force_ratio) {
         s->max_force_ratio = r->force_ratio[c];

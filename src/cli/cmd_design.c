@@ -1,0 +1,165 @@
+/* cmd_design.c - `bridgedyn design FILE [--json OUT]`, `bridgedyn codes FILE`
+ * and `bridgedyn resonance FILE`: the design job of design.h.
+ *
+ * The three commands share everything up to the result (model, rules, the
+ * library axle, bd_design_run) and differ in what they print: design a
+ * summary of the five steps, codes the comparison table, resonance the
+ * resonance table.  --json writes the whole result (keys: README, "design
+ * result") whichever command ran.
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bridgedyn/design.h"
+#include "bridgedyn/rules.h"
+#include "bridgedyn/vehicle_io.h"
+#include "cli.h"
+
+typedef struct {
+  bd_model *md;
+  bd_rules *rules;
+  const char *rules_dir;
+  const bd_provision **prov;
+  bd_design_options opt;
+  bd_design_result *res;
+} design_job;
+
+static void job_free(design_job *j) {
+  free(j->md);
+  bd_rules_free(j->rules);
+  free(j->prov);
+  bd_design_result_free(j->res);
+}
+
+/* The single axle of E3/E4 from the vehicle library. */
+static bd_status load_axle(design_job *j, bd_error *err) {
+  const char *id = j->md->design.axle_vehicle[0] ? j->md->design.axle_vehicle : BD_DESIGN_AXLE_ID;
+  char path[2048];
+  snprintf(path, sizeof path, "%s/vehicles/%s.json", j->rules_dir, id);
+  bd_status st = bd_vehicle_io_load(path, &j->opt.axle, j->opt.axle_name,
+                                    sizeof j->opt.axle_name, err);
+  if (st != BD_OK) return st;
+  if (j->opt.axle.n_bodies != 1)
+    return bd_error_set(err, BD_ERR_INPUT, "$.design.axle_vehicle",
+                        "the design axle must be one body on one axle, \"%s\" has %zu bodies", id,
+                        j->opt.axle.n_bodies);
+  j->opt.has_axle = 1;
+  return BD_OK;
+}
+
+static bd_status run_design(const cli_options *o, design_job *j, bd_error *err) {
+  memset(j, 0, sizeof *j);
+  j->md = cli_load_model(o->input, err);
+  if (!j->md) return err->code;
+  j->rules_dir = o->rules_dir ? o->rules_dir : bd_rules_default_dir();
+  bd_status st = bd_rules_load(j->rules_dir, &j->rules, err);
+  if (st != BD_OK) return st;
+  size_t n = bd_rules_count(j->rules);
+  j->prov = calloc(n ? n : 1, sizeof *j->prov);
+  j->res = bd_design_result_alloc();
+  if (!j->prov || !j->res) return bd_error_set(err, BD_ERR_NOMEM, "design", "out of memory");
+  for (size_t i = 0; i < n; i++) j->prov[i] = bd_rules_get(j->rules, i);
+  j->opt = bd_design_options_default();
+  j->opt.prov = j->prov;
+  j->opt.n_prov = n;
+  j->opt.threads = o->threads;
+  st = load_axle(j, err);
+  if (st == BD_OK) st = bd_design_run(j->md, &j->opt, j->res, err);
+  return st;
+}
+
+/* ---- printing ---- */
+
+static void print_design(const bd_design_result *r) {
+  const bd_design_frequency *f = &r->frequency;
+  printf("Step 1 - frequency: f1 = %.4f Hz (%s), loaded with the design vehicle %.4f Hz\n", f->f1,
+         f->modes_method == BD_MODES_CLOSED_FORM ? "closed form" : "finite elements", f->f_loaded);
+  if (f->check.has_band && f->check.band_in_range)
+    printf("  EN 1991-2 band %.3f .. %.3f Hz: %s\n", f->check.band_lower, f->check.band_upper,
+           f->outside_band ? "OUTSIDE the band" : "inside");
+  if (f->check.has_deflection)
+    printf("  n0 = 17.75/sqrt(delta0) = %.4f Hz (delta0 = %.2f mm)\n", f->check.n0_deflection,
+           1000.0 * f->check.delta0);
+  const bd_design_method *dm = &r->method;
+  static const char *const lab[BD_M1959_N_EFFECTS] = {"E1", "E2", "E3", "E4"};
+  printf("Steps 2-3 - 1959 method, span %.4g m: r = %.4f, p_full = %.3g, absorption %.3g\n",
+         f->ref_L, dm->method.r, dm->method.p_full, dm->method.absorption);
+  printf("  %-4s %10s %10s %10s\n", "", "computed", "closed", "used [%]");
+  for (size_t e = 0; e < BD_M1959_N_EFFECTS; e++)
+    printf("  %-4s %10.3f %10.3f %10.3f%s\n", lab[e], dm->computed.pct[e], dm->closed_max.pct[e],
+           dm->used.pct[e], dm->overridden[e] ? "  (input)" : "");
+  printf("  %-24s %12s %9s %10s\n", "candidate", "probability", "accepted", "incr. [%]");
+  for (size_t k = 0; k < dm->method.n_candidates; k++) {
+    const bd_method1959_candidate *c = &dm->method.candidate[k];
+    printf("  %-24s %12.4g %9s %10.3f\n", c->name, c->probability, c->accepted ? "yes" : "no",
+           c->increment_pct);
+  }
+  printf("  allowance %.3f%% (factor %.4f)%s\n", dm->method.allowance_pct, dm->allowance_factor,
+         dm->method.governing != BD_METHOD1959_NONE ? "" : " (no combination accepted)");
+  printf("Step 4 - %s\n", r->members.note);
+  printf("Humar-Kashif envelope %.4f at phi = %.2f (alpha %.4f, kappa %.4f); simulated DAF "
+         "mean %.4f, characteristic %.4f\n",
+         r->envelope.envelope, r->envelope.phi_at, r->envelope.alpha, r->envelope.kappa,
+         r->simulation.daf_mean, r->simulation.daf_char);
+  printf("Step 5 - resonance: %zu flagged rows (bridgedyn resonance FILE for the table)\n",
+         r->resonance.n_flags);
+  printf("Assumptions:\n");
+  for (size_t k = 0; k < r->n_assumptions; k++) printf("  - %s\n", r->assumption[k]);
+}
+
+static void print_codes(const bd_design_result *r) {
+  const bd_codes_table *t = &r->codes;
+  printf("Dynamic allowance compared with the codes (simulated DAF %s = %.4f, mean %.4f)\n",
+         r->codes_input.daf_label, r->codes_input.daf_char, r->codes_input.daf_mean);
+  printf("  %-24s %-32s %10s %8s %-14s %8s\n", "rule", "case", "value", "factor", "cover",
+         "margin");
+  for (size_t i = 0; i < t->n_rows; i++) {
+    const bd_codes_row *w = &t->row[i];
+    char val[32] = "-", fac[16] = "-", mar[16] = "-";
+    if (w->has_value) snprintf(val, sizeof val, "%.4g %s", w->value, strcmp(w->value_unit, "1") ? w->value_unit : "");
+    if (w->has_factor) snprintf(fac, sizeof fac, "%.4f", w->factor);
+    if (w->has_margin) snprintf(mar, sizeof mar, "%+.4f", w->margin);
+    printf("  %-24.24s %-32.32s %10s %8s %-14s %8s%s\n", w->rule_id, w->case_label, val, fac,
+           bd_codes_cover_name(w->cover), mar,
+           strcmp(w->status, "to-verify") == 0 ? "  (to verify)" : "");
+  }
+  printf("Provisions marked to verify: %s.\n", BD_CODES_TO_VERIFY_TEXT);
+}
+
+static void print_resonance(const bd_design_result *r) {
+  const bd_resonance_result *s = &r->resonance;
+  printf("Resonance check (margin %.0f%%, speeds %.2f .. %.2f m/s)\n", 100.0 * s->margin,
+         r->resonance_input.v_min, r->resonance_input.v_max);
+  printf("  frequency bands\n  %4s %9s %-14s %15s %-7s %8s\n", "mode", "f [Hz]", "band",
+         "range [Hz]", "flag", "margin%");
+  for (size_t i = 0; i < s->n_bands; i++) {
+    const bd_resonance_band_row *b = &s->band[i];
+    printf("  %4zu %9.3f %-14.14s %7.2f-%-7.2f %-7s %8.1f\n", b->mode + 1, b->f, b->band, b->f_lo,
+           b->f_hi, bd_resonance_flag_name(b->flag), b->margin_percent);
+  }
+  printf("  speed-dependent excitation f = v / s\n  %-18s %8s %4s %9s %10s %-7s %8s\n", "source",
+         "s [m]", "mode", "f [Hz]", "v_res m/s", "flag", "margin%");
+  for (size_t i = 0; i < s->n_speed; i++) {
+    const bd_resonance_speed_row *w = &s->speed[i];
+    printf("  %-18.18s %8.3f %4zu %9.3f %10.2f %-7s %8.1f\n", w->source, w->spacing, w->mode + 1,
+           w->f, w->v_res, bd_resonance_flag_name(w->flag), w->margin_percent);
+  }
+  printf("  moving-force peak speed v = 2 alpha L f1\n");
+  for (size_t i = 0; i < s->n_alpha; i++) {
+    const bd_resonance_alpha_row *a = &s->alpha[i];
+    printf("  span %zu L = %.3f m: v = %.2f m/s %-7s alpha %.4f .. %.4f\n", a->span + 1, a->L,
+           a->v_alpha, bd_resonance_flag_name(a->flag), a->alpha_min, a->alpha_max);
+  }
+  for (size_t i = 0; i < s->n_critical; i++)
+    printf("  critical speed of the sweep %.2f m/s (alpha %.4f): %s\n", s->critical[i].v,
+           s->critical[i].alpha, bd_resonance_flag_name(s->critical[i].flag));
+  for (size_t i = 0; i < s->n_divine; i++)
+    if (s->divine[i].has_band)
+      printf("  span %zu: %s [%s]\n", s->divine[i].span + 1, s->divine[i].text, s->divine[i].rule_id);
+  if (s->footbridge.applicable)
+    printf("  footbridge comfort: %s\n", s->footbridge.text);
+  printf("  %zu rows inside or near a band\n", s->n_flags);
+}
