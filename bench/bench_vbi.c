@@ -4,10 +4,10 @@
  *     road, 20 m/s;
  * (b) the 40 t 5-axle truck (rules/vehicles/truck5-40t.json) on the 15 m slab
  *     of [GonzalezSchmidt2017] (f1 = 5.655 Hz, 3%), 10 modes, ISO class A
- *     road with a 100 m approach: the sweep 10..130 km/h x 20 profiles
- *     (260 crossings), OpenMP over crossings when built with it.
- * Usage: bench_vbi [n_modes_b] [profiles] [bridge_mode_fraction]
- *        (defaults 10, 20, the bd_vbi_params default)
+ *     road with a 100 m approach: the sweep 10..130 km/h in 1 km/h steps x
+ *     20 profiles (2420 crossings, the issue's figure), OpenMP over crossings.
+ * Usage: bench_vbi [n_modes_b] [profiles] [bridge_mode_fraction] [speed_step_kmh]
+ *        (defaults 10, 20, the bd_vbi_params default, 1)
  */
 #define _POSIX_C_SOURCE 199309L /* clock_gettime */
 #include <math.h>
@@ -27,6 +27,7 @@
 #include "bridgedyn/road.h"
 #include "bridgedyn/vbi.h"
 #include "bridgedyn/vehicle.h"
+#include "bridgedyn/vehicle_io.h"
 
 static double now(void) {
   struct timespec ts;
@@ -34,28 +35,11 @@ static double now(void) {
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static bd_vehicle truck40(void) {
-  bd_vehicle v = bd_vehicle_empty();
-  v.n_bodies = 2;
-  v.n_axles = 5;
-  v.n_joints = 1;
-  v.body[0] = (bd_vehicle_body){6000.0, 1.5e4, 0.72, 1.0};
-  v.body[1] = (bd_vehicle_body){29900.0, 4.0e5, 247400.0 / 29900.0, 1.8};
-  double x[5] = {0.0, 3.6, 9.9, 11.2, 12.5}, m[5] = {700, 1000, 800, 800, 800};
-  double ks[5] = {400e3, 1000e3, 750e3, 750e3, 750e3};
-  double kt[5] = {1750e3, 3500e3, 3500e3, 3500e3, 3500e3};
-  double kg[5] = {7000.0, 11500.0, 21500.0 / 3, 21500.0 / 3, 21500.0 / 3};
-  for (size_t j = 0; j < 5; j++) {
-    v.axle[j].x = x[j];
-    v.axle[j].mass = m[j];
-    v.axle[j].body = j < 2 ? 0 : 1;
-    v.suspension[j] = (bd_vehicle_suspension){ks[j], 10e3, 0.0};
-    v.tyre[j] = (bd_vehicle_tyre){kt[j], 6e3, 0};
-    v.static_load[j] = kg[j] * BD_VEHICLE_GRAVITY;
-  }
-  v.loads_given = 1;
-  v.joint[0] = (bd_vehicle_joint){0, 1, 3.1};
-  return v;
+/* The library truck (the same data the CLI uses). */
+static int truck40(bd_vehicle *v, bd_error *err) {
+  char name[128];
+  return bd_vehicle_io_load(BD_SOURCE_DIR "/rules/vehicles/truck5-40t.json", v, name, sizeof name,
+                            err) == BD_OK;
 }
 
 static int setup(double L, double mass, double f1, double zeta, size_t nm, bd_modes **m,
@@ -72,6 +56,8 @@ int main(int argc, char **argv) {
   size_t nm_b = argc > 1 ? (size_t)atoi(argv[1]) : 10;
   size_t nprof = argc > 2 ? (size_t)atoi(argv[2]) : 20;
   double frac = argc > 3 ? atof(argv[3]) : bd_vbi_params_default().bridge_mode_fraction;
+  double step_kmh = argc > 4 ? atof(argv[4]) : 1.0;
+  if (!(step_kmh > 0.0)) step_kmh = 1.0;
   bd_error err;
   bd_error_init(&err);
   bd_response_params rp = bd_response_params_default();
@@ -106,8 +92,12 @@ int main(int argc, char **argv) {
     fprintf(stderr, "setup: %s\n", err.message);
     return 1;
   }
-  bd_vehicle tr = truck40();
-  int n_speeds = 13;
+  bd_vehicle tr;
+  if (!truck40(&tr, &err)) {
+    fprintf(stderr, "truck: %s\n", err.message);
+    return 1;
+  }
+  int n_speeds = (int)floor(120.0 / step_kmh + 1e-9) + 1;
   /* the profiles are built once and shared by all speeds (read-only, as in
    * the simulation driver); their build time is reported apart */
   bd_road *roads[64] = {NULL};
@@ -143,7 +133,7 @@ int main(int argc, char **argv) {
     for (size_t i = 0; i < n_b; i++) {
       if (!rb) continue;
       size_t prof = i % nprof;
-      double kmh = 10.0 + 10.0 * (double)(i / nprof);
+      double kmh = 10.0 + step_kmh * (double)(i / nprof);
       const bd_road *road = roads[prof];
       bd_vbi_result r;
       bd_vbi_vehicle vb = bd_vbi_vehicle_default(&tr);
@@ -161,11 +151,11 @@ int main(int argc, char **argv) {
 #ifdef BD_HAVE_OPENMP
   threads = omp_get_max_threads();
 #endif
-  printf("(b) 5-axle truck, 15 m, %zu modes (mode fraction %.3g), 100 m approach, class A: %zu "
-         "crossings in %.2f s on %d thread(s) = %.1f crossings/s (%.0f steps/crossing, mean "
-         "DAmF %.5f)%s\n",
-         nm_b, frac, n_b, tb, threads, (double)n_b / tb, (double)steps_total / (double)n_b,
-         daf_sum / (double)n_b, fail ? " FAILURES" : "");
+  printf("(b) 5-axle truck, 15 m, %zu modes (mode fraction %.3g), 100 m approach, class A, "
+         "10-130 km/h step %.3g km/h x %zu profiles: %zu crossings in %.2f s wall on %d "
+         "thread(s) = %.1f crossings/s (%.0f steps/crossing, mean DAmF %.5f)%s\n",
+         nm_b, frac, step_kmh, nprof, n_b, tb, threads, (double)n_b / tb,
+         (double)steps_total / (double)n_b, daf_sum / (double)n_b, fail ? " FAILURES" : "");
   printf("    (+ %.2f s to build the %zu road profiles once)\n", t_roads, nprof);
   for (size_t k = 0; k < nprof; k++) bd_road_free(roads[k]);
   bd_response_free(ra);

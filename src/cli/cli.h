@@ -68,5 +68,8 @@ int cli_tmp_commit(FILE *f, const char *tmp, const char *path, int ok, bd_error 
 
 int cmd_frequency(int argc, char **argv);
 int cmd_simulate(int argc, char **argv);
+int cmd_design(int argc, char **argv);    /* cmd_design.c */
+int cmd_codes(int argc, char **argv);     /* cmd_design.c */
+int cmd_resonance(int argc, char **argv); /* cmd_design.c */
 
 #endif
