@@ -51,4 +51,13 @@ bd_status bd_freqcheck_compute(const bd_bridge *b, double f1,
 bd_status bd_freqcheck_dead_load_deflection(const bd_bridge *b, double x,
                                             double *out, bd_error *err);
 
+/* Loaded frequencies of the two-degree-of-freedom idealisation of [HRB1959]
+ * (seed 000, "vehicle springing"; DOMAIN.md V-F3): the girder as an equivalent
+ * mass M_G [kg] (girder equivalent + unsprung mass) on a spring K_G [N/m],
+ * carrying a sprung mass M [kg] on its suspension K_s [N/m].  The roots of
+ *   M_G M p^4 - [(M + M_G) K_s + M K_G] p^2 + K_s K_G = 0,  p = 2 pi f,
+ * into f[0] < f[1] [Hz].  BD_ERR_INPUT for non-positive or non-finite input. */
+bd_status bd_freqcheck_two_dof(double M, double M_G, double K_s, double K_G, double f[2],
+                               bd_error *err);
+
 #endif

@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include <gsl/gsl_math.h>
+#include <gsl/gsl_poly.h>
 
 #include "bridgedyn/influence.h"
 
@@ -107,4 +108,24 @@ bd_status bd_freqcheck_compute(const bd_bridge *b, double f1,
   if (band) check_band(b, band, out);
   if (f2) check_f2(b, f2, out);
   return n0_deflection ? check_deflection(b, n0_deflection, out, err) : BD_OK;
+}
+
+bd_status bd_freqcheck_two_dof(double M, double M_G, double K_s, double K_G, double f[2],
+                               bd_error *err) {
+  const double v[4] = {M, M_G, K_s, K_G};
+  static const char *const name[4] = {"M", "M_G", "K_s", "K_G"};
+  static const char *const unit[4] = {"kg", "kg", "N/m", "N/m"};
+  for (int k = 0; k < 4; k++)
+    if (!(v[k] > 0.0) || !isfinite(v[k]))
+      return bd_error_set(err, BD_ERR_INPUT, "bd_freqcheck_two_dof", "%s must be > 0 %s, got %g %s",
+                          name[k], unit[k], v[k], unit[k]);
+  /* Quadratic in p^2 (GSL returns the real roots in ascending order). */
+  double r0 = 0.0, r1 = 0.0;
+  int n = gsl_poly_solve_quadratic(M_G * M, -((M + M_G) * K_s + M * K_G), K_s * K_G, &r0, &r1);
+  if (n != 2 || !(r0 > 0.0) || !(r1 > 0.0))
+    return bd_error_set(err, BD_ERR_NUMERIC, "bd_freqcheck_two_dof",
+                        "the frequency equation has no two positive roots");
+  f[0] = sqrt(r0) / (2.0 * M_PI);
+  f[1] = sqrt(r1) / (2.0 * M_PI);
+  return BD_OK;
 }

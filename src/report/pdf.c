@@ -94,7 +94,7 @@ bd_status bd_pdf_status(const bd_pdf *d) {
 static const double palette[BD_COLOR_COUNT][3] = {
     {0.00, 0.00, 0.00}, {0.12, 0.30, 0.70}, {0.80, 0.12, 0.12}, {0.10, 0.55, 0.20},
     {0.90, 0.50, 0.05}, {0.45, 0.45, 0.45}, {0.50, 0.20, 0.60}, {0.78, 0.85, 0.96},
-    {0.98, 0.85, 0.85}, {0.90, 0.90, 0.90}, {0.82, 0.93, 0.82}, {1.00, 1.00, 1.00}};
+    {0.98, 0.85, 0.85}, {0.90, 0.90, 0.90}, {0.82, 0.93, 0.82}, {1.00, 1.00, 1.00}, {1.00, 0.95, 0.70}};
 
 static const char *const font_file[BD_FONT_COUNT] = {
     "DejaVuSans.ttf", "DejaVuSans-Bold.ttf", "DejaVuSans-Oblique.ttf", "DejaVuSansMono.ttf"};
@@ -540,6 +540,7 @@ void bd_pdf_table_row(bd_pdf *d, const char *const *cells, int style) {
   }
   int shade = style == BD_ROW_FLAG ? BD_COLOR_LIGHT_RED
               : style == BD_ROW_SHADE ? BD_COLOR_LIGHT_GREEN
+              : style == BD_ROW_NEAR  ? BD_COLOR_LIGHT_YELLOW
                                       : BD_COLOR_WHITE;
   draw_row(d, cells, font, h, shade);
   d->table_rows++;

@@ -44,6 +44,7 @@ typedef enum {
   BD_COLOR_LIGHT_GREY,
   BD_COLOR_LIGHT_GREEN,
   BD_COLOR_WHITE,
+  BD_COLOR_LIGHT_YELLOW,
   BD_COLOR_COUNT
 } bd_pdf_color;
 
@@ -140,7 +141,8 @@ typedef struct {
 #define BD_ROW_NORMAL 0
 #define BD_ROW_BOLD 1
 #define BD_ROW_FLAG 2   /* shaded light red: a failed check */
-#define BD_ROW_SHADE 3  /* shaded light grey: the governing row */
+#define BD_ROW_SHADE 3  /* shaded light green: the governing / accepted row */
+#define BD_ROW_NEAR 4   /* shaded light yellow: near a limit */
 
 void bd_pdf_table_begin(bd_pdf *d, const bd_pdf_table *t);
 /* cells[n_cols]; a cell wraps inside its column. */

@@ -1,0 +1,262 @@
+/* test_design.c - the design job (src/core/design.c) and its input keys.
+ *
+ * References and tolerances:
+ * - Loaded frequency (Rayleigh, design.h): for a simply supported uniform
+ *   span the mass-normalised first mode is phi_1 = sqrt(2/(m L)) sin(pi x/L),
+ *   so one mass M at midspan gives f1 / sqrt(1 + 2 M / (m L)) (hand algebra;
+ *   closed-form modes and an exact influence-line position: 1e-9 relative).
+ * - V-C2 (DOMAIN.md section 7, [HRB1959] worked example) through the design
+ *   module with the paper's effects as overrides (examples/hrb1959-300ft.json):
+ *   free-3 3 x 3.7 x 0.140 = 1.554, oscillating-2 2 x 38.6 x 0.140 = 10.808,
+ *   obstruction-1 25 x 0.140 = 3.5, allowance 10.808; the paper prints 1.55,
+ *   10.8, 3.5: checked to half a unit of the last printed digit, and the
+ *   exact products at 1e-9.  AASHO at 300 ft: 50 / (300 + 125) = 0.117647
+ *   (CODES.md test vector 0.1176; 1e-9 relative, a closed form).
+ * - E2 by simulation against the closed form (the computed-effects example):
+ *   the closed form is the single-mode free-oscillation envelope at the
+ *   instant the load reaches midspan, the simulation the multi-mode maximum;
+ *   they agree within 5 % of E2 (observed 1.3 %), a property check, not a
+ *   published value.
+ */
+#include <gsl/gsl_errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bridgedyn/design.h"
+#include "bridgedyn/input.h"
+#include "bridgedyn/rules.h"
+#include "bridgedyn/vehicle_io.h"
+#include "harness.h"
+
+static bd_rules *RULES;
+static const bd_provision *PROV[BD_CODES_MAX_PROVISIONS];
+
+static bd_design_options options(int with_axle) {
+  bd_design_options o = bd_design_options_default();
+  o.prov = PROV;
+  o.n_prov = bd_rules_count(RULES);
+  if (with_axle) {
+    char path[1024];
+    snprintf(path, sizeof path, "%s/vehicles/%s.json", bd_rules_default_dir(), BD_DESIGN_AXLE_ID);
+    bd_error err;
+    bd_error_init(&err);
+    o.has_axle = bd_vehicle_io_load(path, &o.axle, o.axle_name, sizeof o.axle_name, &err) == BD_OK;
+    bd_test(o.has_axle, "library axle %s loads (%s)", BD_DESIGN_AXLE_ID, err.message);
+  }
+  return o;
+}
+
+static int has_assumption(const bd_design_result *r, const char *text) {
+  for (size_t k = 0; k < r->n_assumptions; k++)
+    if (strstr(r->assumption[k], text)) return 1;
+  return 0;
+}
+
+static const bd_method1959_candidate *candidate(const bd_design_result *r, const char *name) {
+  for (size_t k = 0; k < r->method.method.n_candidates; k++)
+    if (strcmp(r->method.method.candidate[k].name, name) == 0) return &r->method.method.candidate[k];
+  return NULL;
+}
+
+static const bd_codes_row *code_row(const bd_design_result *r, const char *id, const char *label) {
+  for (size_t k = 0; k < r->codes.n_rows; k++)
+    if (strcmp(r->codes.row[k].rule_id, id) == 0 && strstr(r->codes.row[k].case_label, label))
+      return &r->codes.row[k];
+  return NULL;
+}
+
+/* A minimal file: 20 m span, one 100 kN force, two speeds, nothing else. */
+static const char *minimal =
+    "{\"bridge\": {\"spans\": [\"20 m\"], \"section\": {\"EI\": \"7e9 N*m^2\", "
+    "\"mass_per_length\": \"10000 kg/m\"}}, \"vehicle\": {\"model\": \"forces\", \"axles\": "
+    "[{\"load\": \"100 kN\"}]}, \"speeds\": [\"15 m/s\", \"25 m/s\"]%s}";
+
+static bd_status parse(const char *extra, bd_model *m, bd_error *err) {
+  char text[4096];
+  snprintf(text, sizeof text, minimal, extra);
+  bd_error_init(err);
+  return bd_input_parse(text, "test.json", m, err);
+}
+
+static void test_loaded_frequency(void) {
+  /* the formula: f1 / sqrt(1 + M phi^2) for two masses by hand */
+  double M[2] = {1000.0, 500.0}, phi[2] = {0.01, 0.02};
+  bd_test_rel(bd_design_loaded_frequency(3.0, M, phi, 2), 3.0 / sqrt(1.0 + 0.1 + 0.2), 1e-15,
+              "Rayleigh loaded frequency by hand");
+  bd_test_rel(bd_design_loaded_frequency(3.0, M, phi, 0), 3.0, 1e-15, "no mass: unchanged");
+  /* through the design module: one axle of 100 kN at midspan of 20 m */
+  bd_model *m = malloc(sizeof *m);
+  bd_design_result *r = bd_design_result_alloc();
+  bd_error err;
+  bd_status st = parse("", m, &err);
+  bd_test_int(st, BD_OK, "minimal file parses (%s)", err.message);
+  bd_design_options o = options(1);
+  st = bd_design_run(m, &o, r, &err);
+  bd_test_int(st, BD_OK, "design on the minimal file (%s)", err.message);
+  double mass = 100e3 / BD_VEHICLE_GRAVITY, mL = 10000.0 * 20.0;
+  bd_test_rel(r->frequency.front_position, 10.0, 1e-9, "one axle: largest midspan moment at midspan");
+  bd_test_rel(r->frequency.f_loaded, r->frequency.f1 / sqrt(1.0 + 2.0 * mass / mL), 1e-9,
+              "f_loaded = f1 / sqrt(1 + 2 M / (m L)) at midspan");
+  bd_test(r->frequency.f_loaded < r->frequency.f1, "added mass lowers the frequency");
+  /* defaults used are listed */
+  bd_test(has_assumption(r, "lanes: not given"), "assumption listed: lanes");
+  bd_test(has_assumption(r, "design speeds: not given"), "assumption listed: design speeds");
+  bd_test(has_assumption(r, "E4 (obstruction): computed"), "assumption listed: E4 computed");
+  bd_test(has_assumption(r, "p_full(L): the traffic model"), "assumption listed: p_full model");
+  bd_test(has_assumption(r, "road: not given"), "assumption listed: smooth road");
+  bd_test(has_assumption(r, "pedestrians: not carried"), "assumption listed: pedestrians");
+  bd_test_int((long)r->method.n_speeds, 2, "both file speeds are design speeds (<= 5)");
+  /* Humar-Kashif: kappa = vehicle mass / span mass; the envelope is the max */
+  bd_test_rel(r->envelope.kappa, mass / mL, 1e-12, "kappa = m_v / (m L)");
+  bd_test_rel(r->envelope.alpha, 25.0 / (2.0 * 20.0 * r->frequency.f1), 1e-12,
+              "alpha at the highest design speed");
+  int is_max = 1;
+  for (size_t k = 0; k < BD_DESIGN_HK_POINTS; k++) is_max &= r->envelope.daf[k] <= r->envelope.envelope;
+  bd_test(is_max && r->envelope.envelope >= 1.0, "envelope = max over phi, >= 1");
+  bd_test_abs(r->envelope.phi[BD_DESIGN_HK_POINTS - 1], BD_DESIGN_HK_PHI_MAX, 1e-12, "phi grid ends at 2.5");
+  /* everything given: those assumptions disappear */
+  st = parse(", \"lanes\": {\"count\": 2}, \"design\": {\"speeds\": [\"20 m/s\"], \"p_full\": 0.002, "
+             "\"effects\": {\"E4\": 30}, \"pedestrians\": true}",
+             m, &err);
+  bd_test_int(st, BD_OK, "file with design options parses (%s)", err.message);
+  st = bd_design_run(m, &o, r, &err);
+  bd_test_int(st, BD_OK, "design with options (%s)", err.message);
+  bd_test(!has_assumption(r, "lanes: not given"), "lanes given: no assumption");
+  bd_test(!has_assumption(r, "design speeds: not given"), "design speeds given: no assumption");
+  bd_test(!has_assumption(r, "E4 (obstruction): computed"), "E4 given: no assumption");
+  bd_test(!has_assumption(r, "p_full(L): the traffic"), "p_full given: no assumption");
+  bd_test_rel(r->method.method.p_full, 0.002, 1e-15, "p_full override used");
+  bd_test_rel(r->method.used.pct[BD_M1959_OBSTRUCTION], 30.0, 1e-15, "E4 override used");
+  bd_test_int(r->resonance.footbridge.applicable, 1, "pedestrians: footbridge check applicable");
+  free(m);
+  bd_design_result_free(r);
+}
+
+static void test_vc2(void) {
+  bd_model *m = malloc(sizeof *m);
+  bd_design_result *r = bd_design_result_alloc();
+  bd_error err;
+  bd_error_init(&err);
+  bd_status st = bd_input_load("examples/hrb1959-300ft.json", m, &err);
+  bd_test_int(st, BD_OK, "examples/hrb1959-300ft.json loads (%s)", err.message);
+  bd_design_options o = options(1);
+  st = bd_design_run(m, &o, r, &err);
+  bd_test_int(st, BD_OK, "V-C2 design run (%s)", err.message);
+  const bd_method1959_candidate *c = candidate(r, "free-3");
+  bd_test(c && c->accepted, "V-C2 free-3 accepted");
+  if (c) bd_test_abs(c->increment_pct, 1.55, 0.005, "V-C2 free oscillation 3 axles 1.55%% (paper)");
+  if (c) bd_test_rel(c->increment_pct, 3 * 3.7 * 0.140, 1e-9, "V-C2 3 x 3.7 x 0.140");
+  c = candidate(r, "free-5");
+  bd_test(c && !c->accepted, "V-C2 free-5 rejected (8.2e-6)");
+  c = candidate(r, "oscillating-2");
+  bd_test(c && c->accepted, "V-C2 oscillating-2 accepted");
+  if (c) bd_test_abs(c->increment_pct, 10.8, 0.05, "V-C2 oscillating 2 axles 10.8%% (paper)");
+  c = candidate(r, "oscillating-4");
+  bd_test(c && !c->accepted, "V-C2 oscillating-4 rejected (8.2e-6)");
+  c = candidate(r, "obstruction-1");
+  if (c) bd_test_abs(c->increment_pct, 3.5, 0.05, "V-C2 obstruction one axle 3.5%% (paper)");
+  c = candidate(r, "obstruction-2-lanes");
+  bd_test(c && !c->accepted, "V-C2 obstruction in both lanes rejected (1.05e-6)");
+  bd_test_abs(r->method.method.allowance_pct, 10.8, 0.05, "V-C2 allowance 10.8%% (paper)");
+  bd_test_rel(r->method.allowance_factor, 1.0 + 2 * 38.6 * 0.140 / 100.0, 1e-9, "allowance factor");
+  bd_test_int(r->method.overridden[BD_M1959_OSCILLATING], 1, "E3 marked as an input override");
+  const bd_codes_row *a = code_row(r, "aasho.impact", "positive moment");
+  bd_test(a != NULL, "AASHO positive-moment row present");
+  if (a) bd_test_rel(a->value, 50.0 / 425.0, 1e-9, "AASHO 300 ft: 50/(300+125) = 11.8%%");
+  const bd_codes_row *x = code_row(r, "method", "1959");
+  bd_test(x != NULL, "1959 method row in the comparison");
+  if (x) bd_test_rel(x->factor, r->method.allowance_factor, 1e-12, "1959 row carries the allowance");
+  bd_test(r->frequency.check.has_deflection, "n0 from the dead-load deflection computed");
+  free(m);
+  bd_design_result_free(r);
+}
+
+static void test_computed(void) {
+  bd_model *m = malloc(sizeof *m);
+  bd_design_result *r = bd_design_result_alloc();
+  bd_error err;
+  bd_error_init(&err);
+  bd_status st = bd_input_load("examples/hrb1959-300ft-computed.json", m, &err);
+  bd_test_int(st, BD_OK, "examples/hrb1959-300ft-computed.json loads (%s)", err.message);
+  bd_design_options o = options(1);
+  st = bd_design_run(m, &o, r, &err);
+  bd_test_int(st, BD_OK, "computed-effects design run (%s)", err.message);
+  const bd_design_method *dm = &r->method;
+  bd_test_rel(dm->computed.pct[BD_M1959_FREE], dm->closed_max.pct[BD_M1959_FREE], 0.05,
+              "E2 simulated vs closed form within 5%% (300 ft)");
+  for (size_t e = 0; e < BD_M1959_N_EFFECTS; e++)
+    bd_test(isfinite(dm->used.pct[e]) && dm->used.pct[e] >= 0.0 && !dm->overridden[e],
+            "E%zu computed, finite, >= 0", e + 1);
+  bd_test(dm->method.r_computed && dm->method.p_full_computed && dm->method.absorption_computed,
+          "r, p_full, absorption from the rules");
+  bd_test_abs(dm->method.absorption, 0.5, 1e-9, "absorption 50%% at 300 ft (method-1959.absorption)");
+  bd_test_abs(dm->method.p_full, 0.0021, 0.00005, "p_full(300 ft) = 0.0021 (traffic model)");
+  /* without a library axle: the sprung-mass fallback, stated */
+  bd_design_options o2 = options(0);
+  st = bd_design_run(m, &o2, r, &err);
+  bd_test_int(st, BD_OK, "design with the sprung-mass fallback (%s)", err.message);
+  bd_test(has_assumption(r, "sprung mass of the axle load"), "fallback axle listed as an assumption");
+  bd_test_rel(r->method.vehicle_frequency, 1.28, 1e-9, "fallback axle at 1.28 Hz");
+  free(m);
+  bd_design_result_free(r);
+}
+
+static void bad(const char *extra, const char *where, const char *what) {
+  bd_model *m = malloc(sizeof *m);
+  bd_error err;
+  bd_status st = parse(extra, m, &err);
+  bd_test_int(st, BD_ERR_INPUT, "%s rejected", what);
+  bd_test_contains(err.where, where, "%s: where", what);
+  free(m);
+}
+
+static void test_input(void) {
+  bad(", \"design\": {\"sped\": [\"20 m/s\"]}", "$.design.sped", "unknown design key");
+  bad(", \"design\": {\"effects\": {\"E5\": 3}}", "$.design.effects.E5", "unknown effect");
+  bad(", \"design\": {\"p_full\": 2}", "$.design.p_full", "p_full > 1");
+  bad(", \"design\": {\"speeds\": [\"-3 m/s\"]}", "$.design.speeds[0]", "negative design speed");
+  bad(", \"design\": {\"features\": [{\"name\": \"x\"}]}", "$.design.features[0]", "feature without spacing");
+  bad(", \"design\": {\"material\": \"wood\"}", "$.design.material", "unknown material");
+  bad(", \"design\": {\"probabilities\": {\"p_oscillating\": -0.1}}",
+      "$.design.probabilities.p_oscillating", "negative probability");
+  const char *const *keys = bd_input_keys("$.design.probabilities");
+  bd_test(keys != NULL, "key table $.design.probabilities exists");
+  for (size_t k = 0; keys && k < BD_DESIGN_N_PROBABILITIES; k++)
+    bd_test(strcmp(keys[k], bd_design_probability_name(k)) == 0,
+            "probability key %zu = %s", k, bd_design_probability_name(k));
+  bd_test(bd_design_probability_name(BD_DESIGN_N_PROBABILITIES) == NULL, "name past the end is NULL");
+  bd_model *m = malloc(sizeof *m);
+  bd_error err;
+  bd_status st = parse(", \"design\": {\"speeds\": [\"60 mph\", \"40 mph\"], \"effects\": {\"E2\": 3.7}, "
+                       "\"probabilities\": {\"p_oscillating\": 0.5}, \"features\": [{\"name\": "
+                       "\"floor beams\", \"spacing\": \"25 ft\"}], \"joint_distance\": \"2 m\"}",
+                       m, &err);
+  bd_test_int(st, BD_OK, "design options parse (%s)", err.message);
+  bd_test_rel(m->design.speed[0], 40 * 0.44704, 1e-12, "design speeds sorted, mph converted");
+  bd_test_int(m->design.has_effect[1], 1, "E2 override flagged");
+  bd_test_int(m->design.has_effect[0], 0, "E1 not flagged");
+  bd_test_rel(m->design.probability[1], 0.5, 1e-15, "p_oscillating override");
+  bd_test_rel(m->design.feature[0].spacing, 25 * 0.3048, 1e-12, "feature spacing in ft");
+  bd_test_rel(m->design.joint_distance, 2.0, 1e-15, "joint distance");
+  free(m);
+}
+
+int main(void) {
+  gsl_set_error_handler_off();
+  bd_error err;
+  bd_error_init(&err);
+  if (bd_rules_load(bd_rules_default_dir(), &RULES, &err) != BD_OK) {
+    bd_test(0, "rules load (%s)", err.message);
+    return bd_test_summary();
+  }
+  for (size_t i = 0; i < bd_rules_count(RULES) && i < BD_CODES_MAX_PROVISIONS; i++)
+    PROV[i] = bd_rules_get(RULES, i);
+  test_loaded_frequency();
+  test_vc2();
+  test_computed();
+  test_input();
+  bd_rules_free(RULES);
+  return bd_test_summary();
+}
