@@ -68,14 +68,14 @@ static const bd_codes_row *code_row(const bd_design_result *r, const char *id, c
 }
 
 /* A minimal file: 20 m span, one 100 kN force, two speeds, nothing else. */
-static const char *minimal =
-    "{\"bridge\": {\"spans\": [\"20 m\"], \"section\": {\"EI\": \"7e9 N*m^2\", "
-    "\"mass_per_length\": \"10000 kg/m\"}}, \"vehicle\": {\"model\": \"forces\", \"axles\": "
-    "[{\"load\": \"100 kN\"}]}, \"speeds\": [\"15 m/s\", \"25 m/s\"]%s}";
+#define MINIMAL                                                                          \
+  "{\"bridge\": {\"spans\": [\"20 m\"], \"section\": {\"EI\": \"7e9 N*m^2\", "                \
+  "\"mass_per_length\": \"10000 kg/m\"}}, \"vehicle\": {\"model\": \"forces\", \"axles\": "   \
+  "[{\"load\": \"100 kN\"}]}, \"speeds\": [\"15 m/s\", \"25 m/s\"]%s}"
 
 static bd_status parse(const char *extra, bd_model *m, bd_error *err) {
   char text[4096];
-  snprintf(text, sizeof text, minimal, extra);
+  snprintf(text, sizeof text, MINIMAL, extra);
   bd_error_init(err);
   return bd_input_parse(text, "test.json", m, err);
 }

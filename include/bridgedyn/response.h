@@ -102,6 +102,11 @@ typedef struct {
   double daf_reaction;
 } bd_daf;
 
+/* Validate a vehicle given as point forces: n_axles >= 1, finite loads with a
+ * positive total [N], finite offsets >= 0 [m].  BD_ERR_INPUT with where = fn. */
+bd_status bd_response_check_vehicle(const char *fn, const double *force, const double *offset,
+                                    size_t n_axles, bd_error *err);
+
 /* Combine the recorded dynamic maxima with the exact static extremes of the
  * vehicle with static axle loads force[j] at offset[j] (see influence.h).
  * Non-finite or zero static maxima give daf = 0 and BD_ERR_NUMERIC. */

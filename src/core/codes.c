@@ -31,6 +31,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "text_util.h"
+
 #define FT 0.3048 /* [m] per international foot: loaded lengths are also printed in ft */
 
 #if defined(__GNUC__)
@@ -41,13 +43,6 @@
 
 /* ---- text helpers (truncate silently: these are report strings) ---- */
 
-static void text_put(char *dst, size_t size, const char *fmt, ...) BD_PRINTF(3, 4);
-static void text_put(char *dst, size_t size, const char *fmt, ...) {
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(dst, size, fmt, ap);
-  va_end(ap);
-}
 
 /* Append to a row's note, "; " between sentences. */
 static void note_add(bd_codes_row *r, const char *fmt, ...) BD_PRINTF(2, 3);
@@ -86,27 +81,27 @@ static bd_codes_row *row_begin(ctx *c, const char *id, bd_codes_scope scope,
   if (c->out->n_rows == BD_CODES_MAX_ROWS) return NULL;
   bd_codes_row *r = &c->out->row[c->out->n_rows++];
   memset(r, 0, sizeof *r);
-  text_put(r->rule_id, sizeof r->rule_id, "%s", id);
-  text_put(r->case_label, sizeof r->case_label, "%s", label);
-  text_put(r->value_unit, sizeof r->value_unit, "1");
+  bd_text_put(r->rule_id, sizeof r->rule_id, "%s", id);
+  bd_text_put(r->case_label, sizeof r->case_label, "%s", label);
+  bd_text_put(r->value_unit, sizeof r->value_unit, "1");
   r->scope = scope;
   r->like_for_like = scope == BD_CODES_SCOPE_TRUCK;
   r->applicable = 1;
   const bd_provision *p = find(c->prov, c->n_prov, id);
   if (!p) {
-    text_put(r->status, sizeof r->status, "missing");
+    bd_text_put(r->status, sizeof r->status, "missing");
     r->applicable = 0;
     note_add(r, "provision %s not found in rules/", id);
     return r;
   }
-  text_put(r->code, sizeof r->code, "%s", p->code);
-  text_put(r->edition, sizeof r->edition, "%s", p->edition);
-  text_put(r->clause, sizeof r->clause, "%s", p->clause);
-  text_put(r->status, sizeof r->status, "%s", p->status);
+  bd_text_put(r->code, sizeof r->code, "%s", p->code);
+  bd_text_put(r->edition, sizeof r->edition, "%s", p->edition);
+  bd_text_put(r->clause, sizeof r->clause, "%s", p->clause);
+  bd_text_put(r->status, sizeof r->status, "%s", p->status);
   if (!bd_provision_is_verified(p))
-    text_put(r->status_text, sizeof r->status_text, "%s", BD_CODES_TO_VERIFY_TEXT);
-  text_put(r->quantity, sizeof r->quantity, "%s", p->quantity);
-  text_put(r->applies_to, sizeof r->applies_to, "%s", p->applies_to);
+    bd_text_put(r->status_text, sizeof r->status_text, "%s", BD_CODES_TO_VERIFY_TEXT);
+  bd_text_put(r->quantity, sizeof r->quantity, "%s", p->quantity);
+  bd_text_put(r->applies_to, sizeof r->applies_to, "%s", p->applies_to);
   return r;
 }
 
@@ -131,7 +126,7 @@ static void set_value(bd_codes_row *r, double value, const char *unit, int is_fa
   }
   r->has_value = r->has_factor = 1;
   r->value = value;
-  text_put(r->value_unit, sizeof r->value_unit, "%s", unit);
+  bd_text_put(r->value_unit, sizeof r->value_unit, "%s", unit);
   r->factor = is_factor ? fraction : 1.0 + fraction;
 }
 
@@ -192,7 +187,7 @@ static void eval_f1(const ctx *c, bd_codes_row *r, const char *fn, int is_factor
 
 static void row_aasho_L(ctx *c, bd_codes_effect effect, double L, const char *what) {
   char label[96];
-  text_put(label, sizeof label, "%s, L = %.4g m (%.4g ft)", what, L, L / FT);
+  bd_text_put(label, sizeof label, "%s, L = %.4g m (%.4g ft)", what, L, L / FT);
   bd_codes_row *r = row_begin(c, "aasho.impact", BD_CODES_SCOPE_LIVE_LOAD, label);
   if (!r) return;
   r->effect = effect;
@@ -214,7 +209,7 @@ static void rows_aasho(ctx *c) {
         BD_OK)
       continue;
     char what[64];
-    text_put(what, sizeof what, "negative moment at support %zu", s);
+    bd_text_put(what, sizeof what, "negative moment at support %zu", s);
     row_aasho_L(c, BD_CODES_EFFECT_MOMENT_NEG, L, what);
   }
   double Ls = in->L_shear > 0.0 ? in->L_shear : in->span[k];
@@ -295,7 +290,7 @@ static void row_jra(ctx *c) {
     note_add(r, "not applicable: material \"%s\" has no JRA formula (steel, rc, pc)", m);
     return;
   }
-  text_put(r->case_label, sizeof r->case_label, "%s, L = %.4g m", fn,
+  bd_text_put(r->case_label, sizeof r->case_label, "%s, L = %.4g m", fn,
            c->in->span[c->in->ref_span]);
   if (strcmp(m, "composite") == 0) note_add(r, "composite girder taken as steel (to verify)");
   eval_into(c, r, fn, c->in->span[c->in->ref_span], "L", 0);
@@ -336,13 +331,13 @@ static void rows_extra(ctx *c) {
     const bd_codes_extra *e = &c->in->extra[i];
     bd_codes_row *r = &c->out->row[c->out->n_rows++];
     memset(r, 0, sizeof *r);
-    text_put(r->rule_id, sizeof r->rule_id, "method");
-    text_put(r->code, sizeof r->code, "%s", e->name);
-    text_put(r->clause, sizeof r->clause, "%s", e->source);
-    text_put(r->status, sizeof r->status, "method");
-    text_put(r->case_label, sizeof r->case_label, "%s", e->name);
-    text_put(r->quantity, sizeof r->quantity, "factor");
-    text_put(r->applies_to, sizeof r->applies_to, "computed, see source");
+    bd_text_put(r->rule_id, sizeof r->rule_id, "method");
+    bd_text_put(r->code, sizeof r->code, "%s", e->name);
+    bd_text_put(r->clause, sizeof r->clause, "%s", e->source);
+    bd_text_put(r->status, sizeof r->status, "method");
+    bd_text_put(r->case_label, sizeof r->case_label, "%s", e->name);
+    bd_text_put(r->quantity, sizeof r->quantity, "factor");
+    bd_text_put(r->applies_to, sizeof r->applies_to, "computed, see source");
     r->scope = BD_CODES_SCOPE_METHOD;
     r->applicable = 1;
     r->like_for_like = e->compare != 0;

@@ -323,22 +323,8 @@ static bd_status check_run_input(const bd_modes *m, const bd_response *resp,
     return bd_error_set(err, BD_ERR_INPUT, fn, "modes and response must not be NULL");
   if (!(speed > 0.0 && isfinite(speed)))
     return bd_error_set(err, BD_ERR_INPUT, fn, "speed must be > 0 m/s, got %g m/s", speed);
-  if (n_axles == 0 || !force || !offset)
-    return bd_error_set(err, BD_ERR_INPUT, fn, "need at least 1 axle, got %zu", n_axles);
-  double total = 0.0;
-  for (size_t j = 0; j < n_axles; j++) {
-    if (!isfinite(force[j]))
-      return bd_error_set(err, BD_ERR_INPUT, fn, "axle %zu: load must be finite, got %g N",
-                          j + 1, force[j]);
-    if (!(offset[j] >= 0.0 && isfinite(offset[j])))
-      return bd_error_set(err, BD_ERR_INPUT, fn,
-                          "axle %zu: offset must be finite and >= 0 m, got %g m", j + 1,
-                          offset[j]);
-    total += fabs(force[j]);
-  }
-  if (!(total > 0.0))
-    return bd_error_set(err, BD_ERR_INPUT, fn, "total axle load must be > 0 N, got %g N",
-                        total);
+  bd_status st = bd_response_check_vehicle(fn, force, offset, n_axles, err);
+  if (st != BD_OK) return st;
   if (!(p->dt >= 0.0 && isfinite(p->dt)))
     return bd_error_set(err, BD_ERR_INPUT, fn, "dt must be >= 0 s, got %g s", p->dt);
   if (p->dt == 0.0 && p->steps_per_crossing == 0 && !(p->mode_fraction > 0.0))

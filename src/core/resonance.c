@@ -24,19 +24,14 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "text_util.h"
+
 #if defined(__GNUC__)
 #define BD_PRINTF(a, b) __attribute__((format(printf, a, b)))
 #else
 #define BD_PRINTF(a, b)
 #endif
 
-static void text_put(char *dst, size_t size, const char *fmt, ...) BD_PRINTF(3, 4);
-static void text_put(char *dst, size_t size, const char *fmt, ...) {
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(dst, size, fmt, ap);
-  va_end(ap);
-}
 
 static const bd_provision *find(const bd_provision *const *prov, size_t n, const char *id) {
   for (size_t i = 0; i < n; i++)
@@ -94,7 +89,7 @@ static bd_status read_bands(const bd_provision *p, band *b, size_t *nb, bd_error
     if (ends_with(name, "_min_hz")) {
       size_t len = strlen(name) - strlen("_min_hz");
       char hi_name[64];
-      text_put(hi_name, sizeof hi_name, "%.*s_max_hz", (int)len, name);
+      bd_text_put(hi_name, sizeof hi_name, "%.*s_max_hz", (int)len, name);
       x->lo = p->param_value[k];
       if (!bd_provision_param(p, hi_name, &x->hi))
         return bd_error_set(err, BD_ERR_RULES, w, "parameter %s has no %s", name, hi_name);
@@ -122,7 +117,7 @@ static void check_bands(const bd_resonance_input *in, const band *b, size_t nb, 
       interval_test t = test_interval(in->freq[i], b[k].lo, b[k].hi, m);
       r->mode = i;
       r->f = in->freq[i];
-      text_put(r->band, sizeof r->band, "%s", b[k].name);
+      bd_text_put(r->band, sizeof r->band, "%s", b[k].name);
       r->f_lo = b[k].lo;
       r->f_hi = b[k].hi;
       r->flag = t.flag;
@@ -136,7 +131,7 @@ static void check_source(const bd_resonance_input *in, const char *name, int is_
                          double m, bd_resonance_result *out) {
   for (size_t i = 0; i < in->n_freq; i++) {
     bd_resonance_speed_row *r = &out->speed[out->n_speed++];
-    text_put(r->source, sizeof r->source, "%s", name);
+    bd_text_put(r->source, sizeof r->source, "%s", name);
     r->is_axle = is_axle;
     r->spacing = s;
     r->mode = i;
@@ -156,7 +151,7 @@ static void check_speeds(const bd_resonance_input *in, double m, bd_resonance_re
     check_source(in, in->feature[k].name, 0, in->feature[k].spacing, m, out);
   for (size_t k = 0; k < in->n_axle_spacings; k++) {
     char name[32];
-    text_put(name, sizeof name, "axle spacing %zu", k + 1);
+    bd_text_put(name, sizeof name, "axle spacing %zu", k + 1);
     check_source(in, name, 1, in->axle_spacing[k], m, out);
   }
 }
@@ -213,16 +208,16 @@ static void check_divine(const bd_resonance_input *in, const bd_provision *const
       bd_provision_param(p, "L_max_m", &hi);
       if (r->L < lo || r->L > hi) continue;
       r->has_band = 1;
-      text_put(r->rule_id, sizeof r->rule_id, "%s", p->id);
-      text_put(r->status, sizeof r->status, "%s", p->status);
-      text_put(r->text, sizeof r->text, "%s", p->note);
+      bd_text_put(r->rule_id, sizeof r->rule_id, "%s", p->id);
+      bd_text_put(r->status, sizeof r->status, "%s", p->status);
+      bd_text_put(r->text, sizeof r->text, "%s", p->note);
       if (bd_provision_param(p, "f_min_hz", &r->f_lo) && bd_provision_param(p, "f_max_hz", &r->f_hi)) {
         r->has_f_range = 1;
         r->f1_within = in->freq[0] >= r->f_lo && in->freq[0] <= r->f_hi;
       }
     }
     if (!r->has_band)
-      text_put(r->text, sizeof r->text, "span %.4g m lies outside the DIVINE span bands", r->L);
+      bd_text_put(r->text, sizeof r->text, "span %.4g m lies outside the DIVINE span bands", r->L);
   }
 }
 
@@ -230,24 +225,24 @@ static void check_divine(const bd_resonance_input *in, const bd_provision *const
 static void check_footbridge(const bd_resonance_input *in, const bd_provision *p,
                              bd_resonance_footbridge *fb) {
   if (!in->pedestrians) {
-    text_put(fb->text, sizeof fb->text, "not applicable: no pedestrians carried");
+    bd_text_put(fb->text, sizeof fb->text, "not applicable: no pedestrians carried");
     return;
   }
   if (!p || !bd_provision_param(p, "a_vertical_m_s2", &fb->a_limit) ||
       !bd_provision_param(p, "check_below_hz", &fb->check_below_hz)) {
-    text_put(fb->text, sizeof fb->text, "rule en1990-a2.footbridge not found in rules/");
+    bd_text_put(fb->text, sizeof fb->text, "rule en1990-a2.footbridge not found in rules/");
     return;
   }
   fb->applicable = 1;
-  text_put(fb->status, sizeof fb->status, "%s", p->status);
+  bd_text_put(fb->status, sizeof fb->status, "%s", p->status);
   fb->required = in->freq[0] < fb->check_below_hz;
   if (!fb->required) {
-    text_put(fb->text, sizeof fb->text, "not required: f1 = %.3g Hz >= %.3g Hz", in->freq[0],
+    bd_text_put(fb->text, sizeof fb->text, "not required: f1 = %.3g Hz >= %.3g Hz", in->freq[0],
              fb->check_below_hz);
     return;
   }
   if (!in->has_accel) {
-    text_put(fb->text, sizeof fb->text,
+    bd_text_put(fb->text, sizeof fb->text,
              "required (f1 = %.3g Hz < %.3g Hz): peak vertical acceleration to be computed, "
              "limit %.3g m/s^2", in->freq[0], fb->check_below_hz, fb->a_limit);
     return;
@@ -255,7 +250,7 @@ static void check_footbridge(const bd_resonance_input *in, const bd_provision *p
   fb->has_accel = 1;
   fb->accel = in->accel_peak;
   fb->passed = fb->accel <= fb->a_limit;
-  text_put(fb->text, sizeof fb->text, "%s: peak vertical acceleration %.3g m/s^2 %s limit %.3g m/s^2",
+  bd_text_put(fb->text, sizeof fb->text, "%s: peak vertical acceleration %.3g m/s^2 %s limit %.3g m/s^2",
            fb->passed ? "passed" : "failed", fb->accel, fb->passed ? "<=" : ">", fb->a_limit);
 }
 
@@ -264,7 +259,7 @@ static void pulsating_note(const bd_provision *p, bd_resonance_result *out) {
   if (!p || !bd_provision_param(p, "live_load_fraction", &live) ||
       !bd_provision_param(p, "axle_load_fraction_at_resonance", &axle))
     return;
-  text_put(out->pulsating_note, sizeof out->pulsating_note,
+  bd_text_put(out->pulsating_note, sizeof out->pulsating_note,
            "periodic deck features excite at f = v / s: pulsating contact force about %.0f%% of "
            "the live load, dynamic increment about %.0f%% of the axle load at resonance with the "
            "vehicle springing (rule %s, %s)",

@@ -453,7 +453,7 @@ double bd_response_current_reaction(const bd_response *r, size_t k) {
 
 /* ---- DAF ---------------------------------------------------------------- */
 
-static bd_status check_vehicle(const char *fn, const double *force, const double *offset,
+bd_status bd_response_check_vehicle(const char *fn, const double *force, const double *offset,
                                size_t n_axles, bd_error *err) {
   if (n_axles == 0 || !force || !offset)
     return bd_error_set(err, BD_ERR_INPUT, fn, "need at least 1 axle, got %zu", n_axles);
@@ -552,7 +552,7 @@ bd_status bd_response_daf(const bd_response *r, const double *force, const doubl
   if (!out) return bd_error_set(err, BD_ERR_INPUT, fn, "out must not be NULL");
   memset(out, 0, sizeof *out);
   if (!r) return bd_error_set(err, BD_ERR_INPUT, fn, "response must not be NULL");
-  bd_status st = check_vehicle(fn, force, offset, n_axles, err);
+  bd_status st = bd_response_check_vehicle(fn, force, offset, n_axles, err);
   if (st != BD_OK) return st;
   if (r->n_recorded == 0)
     return bd_error_set(err, BD_ERR_INPUT, fn, "no instant recorded (0 time steps)");
