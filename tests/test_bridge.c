@@ -140,7 +140,18 @@ static void test_negative(void) {
   bd_test(strcmp(err.where, "$.bridge.spans[1]") == 0, "first error wins (%s)", err.where);
 }
 
+/* A span beyond BD_BRIDGE_MAX_SPAN is a unit slip, caught with its path. */
+static void test_span_limit(void) {
+  bd_bridge b = bd_bridge_simple(1e308, 7e10, 2e4, 0.02);
+  bd_error err;
+  bd_error_init(&err);
+  bd_test_int(bd_bridge_check(&b, "$.bridge", &err), BD_ERR_INPUT, "span 1e308 m rejected");
+  bd_test_contains(err.where, "$.bridge.spans[0]", "span limit: JSON path");
+  bd_test_contains(err.message, "must be <= 5000 m, got 1e+308 m", "span limit: value and unit");
+}
+
 int main(void) {
+  test_span_limit();
   gsl_set_error_handler_off();
   test_geometry();
   test_negative();

@@ -20,6 +20,9 @@
 
 #define BD_MAX_SPANS 16
 #define BD_MAX_SEGMENTS 64
+/* Longest span accepted [m]: catches unit slips (the longest spans built are
+ * about 2 km) before they reach the eigen solver. */
+#define BD_BRIDGE_MAX_SPAN 5000.0
 
 typedef enum {
   BD_SUPPORT_PINNED = 0, /* w = 0, rotation free (hinge or roller) */
@@ -68,7 +71,8 @@ double bd_bridge_mass(const bd_bridge *b);
 int bd_bridge_is_simple_uniform(const bd_bridge *b);
 
 /* Validate: counts, positive finite lengths/EI/mass, segment lengths summing
- * to the span total (relative 1e-9), damping in [0, 1), a stable structure.
+ * to the span total (relative 1e-9), spans <= BD_BRIDGE_MAX_SPAN, damping in
+ * [0, 1), a stable structure.
  * `where` prefixes the JSON path in messages (e.g. "$.bridge"). */
 bd_status bd_bridge_check(const bd_bridge *b, const char *where, bd_error *err);
 

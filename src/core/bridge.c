@@ -121,6 +121,9 @@ static bd_status check_spans(const bd_bridge *b, const char *where,
   for (size_t i = 0; i < b->n_spans; i++) {
     snprintf(path, sizeof path, "%s.spans[%zu]", where, i);
     if (check_positive(b->span[i], path, "m", err) != BD_OK) return BD_ERR_INPUT;
+    if (b->span[i] > BD_BRIDGE_MAX_SPAN)
+      return bd_error_set(err, BD_ERR_INPUT, path, "must be <= %g m, got %g m",
+                          BD_BRIDGE_MAX_SPAN, b->span[i]);
   }
   return BD_OK;
 }
