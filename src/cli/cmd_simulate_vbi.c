@@ -13,13 +13,17 @@
 
 typedef struct {
   int tty;
+  int finished; /* the final count was printed */
 } progress_ctx;
 
 static void progress(void *ctx, size_t done, size_t total) {
   progress_ctx *p = ctx;
-  if (!p->tty) return;
+  if (!p->tty || p->finished) return;
   fprintf(stderr, "\rsimulate: %zu / %zu crossings", done, total);
-  if (done == total) fprintf(stderr, "\n");
+  if (done == total) {
+    fprintf(stderr, "\n");
+    p->finished = 1;
+  }
   fflush(stderr);
 }
 
@@ -254,7 +258,7 @@ int cli_simulate_vbi(const cli_options *o, const bd_model *md) {
   bd_modes *m = NULL;
   bd_sim_speed *res = calloc(md->speeds.n ? md->speeds.n : 1, sizeof *res);
   bd_sim_summary sum;
-  progress_ctx pc = {!o->quiet && isatty(fileno(stderr))};
+  progress_ctx pc = {!o->quiet && isatty(fileno(stderr)), 0};
   bd_sim_options so = bd_sim_options_default();
   so.threads = o->threads;
   so.progress = progress;

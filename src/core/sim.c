@@ -165,6 +165,8 @@ static bd_status run_tasks(const bd_model *md, const bd_modes *m, bd_road *const
     }
     bd_response_free(r);
   }
+  /* Only thread 0 reports inside the loop: close the count here. */
+  if (o->progress && alloc_st == BD_OK) o->progress(o->progress_ctx, ntask, ntask);
   if (alloc_st != BD_OK) return alloc_st;
   for (size_t k = 0; k < ntask; k++)
     if (slots[k].st != BD_OK) {
