@@ -100,7 +100,7 @@ if(BUILD_TESTING)
   endif()
   add_test(NAME schema_examples COMMAND ${BD_PYTHON} ${CMAKE_SOURCE_DIR}/tests/check_schema.py)
   set_tests_properties(schema_examples PROPERTIES LABELS "cli")
-  # Every example is also a test input: frequency and simulate must succeed.
+  # Every example is also a test input: frequency, simulate and design must succeed.
   file(GLOB BD_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*.json)
   foreach(ex ${BD_EXAMPLES})
     get_filename_component(name ${ex} NAME_WE)
@@ -108,7 +108,9 @@ if(BUILD_TESTING)
       COMMAND bridgedyn frequency ${ex} --quiet --json ${CMAKE_BINARY_DIR}/examples-out/${name}.frequency.json)
     add_test(NAME example_simulate_${name}
       COMMAND bridgedyn simulate ${ex} --quiet --json ${CMAKE_BINARY_DIR}/examples-out/${name}.simulate.json)
-    set_tests_properties(example_frequency_${name} example_simulate_${name}
+    add_test(NAME example_design_${name}
+      COMMAND bridgedyn design ${ex} --quiet --json ${CMAKE_BINARY_DIR}/examples-out/${name}.design.json)
+    set_tests_properties(example_frequency_${name} example_simulate_${name} example_design_${name}
       PROPERTIES LABELS "examples" TIMEOUT 300)
   endforeach()
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/examples-out)

@@ -19,6 +19,7 @@
  *   published value.
  */
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_math.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -100,6 +101,9 @@ static void test_loaded_frequency(void) {
   bd_test_rel(r->frequency.f_loaded, r->frequency.f1 / sqrt(1.0 + 2.0 * mass / mL), 1e-9,
               "f_loaded = f1 / sqrt(1 + 2 M / (m L)) at midspan");
   bd_test(r->frequency.f_loaded < r->frequency.f1, "added mass lowers the frequency");
+  /* DOMAIN.md section 2: pi/(2 L^2) sqrt(EI/m) = pi/800 sqrt(7e5) = 3.2855 Hz */
+  bd_test_rel(r->frequency.f1_formula, M_PI / 800.0 * sqrt(7e5), 1e-12, "simple-span formula");
+  bd_test_rel(r->frequency.f1, r->frequency.f1_formula, 1e-9, "closed-form modes = formula");
   /* defaults used are listed */
   bd_test(has_assumption(r, "lanes: not given"), "assumption listed: lanes");
   bd_test(has_assumption(r, "design speeds: not given"), "assumption listed: design speeds");

@@ -72,6 +72,7 @@
 #define BD_DESIGN_HK_PHI_MAX 2.5     /* seed 001 practical range of phi */
 #define BD_DESIGN_PLANK_POSITIONS 3  /* start, middle, end of the middle fifth */
 #define BD_DESIGN_DEFAULT_SPEEDS 5   /* design speeds taken from $.speeds */
+#define BD_DESIGN_SPEED_FRACTION 0.5 /* ... those >= this x the highest */
 #define BD_DESIGN_WHEEL_RADIUS 0.5   /* default wheel radius of the hub path [m] */
 #define BD_DESIGN_AXLE_ID "h20-s16-axle-hrb1959"
 /* Plank runs: road_resolution [m] of the time step (resolves the ~0.37 m hub
@@ -104,6 +105,11 @@ typedef struct {
   size_t ref_span;                  /* reference span: the longest (0-based) */
   double ref_L;                     /* [m] */
   double ref_mass;                  /* mass of the reference span [kg] */
+  double ref_EI;                    /* EI at its midspan [N m^2] */
+  double ref_m;                     /* mass per length at its midspan [kg/m] */
+  double f1_formula;                /* pi / (2 L^2) sqrt(EI / m) of the reference span as a
+                                       simple span [Hz] (DOMAIN.md section 2; = f1 for one
+                                       uniform simply supported span) */
   bd_freqcheck check;
   int outside_band;                 /* band applicable and f1 outside it */
   /* loaded frequency (Rayleigh) */
@@ -213,7 +219,8 @@ void bd_design_result_free(bd_design_result *r);
 double bd_design_loaded_frequency(double f1, const double *mass, const double *phi1, size_t n);
 
 /* The design speeds of the model: $.design.speeds, else up to
- * BD_DESIGN_DEFAULT_SPEEDS of $.speeds (first, last, evenly between);
+ * BD_DESIGN_DEFAULT_SPEEDS of the speeds of $.speeds that are at least
+ * BD_DESIGN_SPEED_FRACTION of the highest (first, last, evenly between);
  * returns the count (into v[BD_DESIGN_MAX_SPEEDS]), *defaulted = 1 when the
  * default was used. */
 size_t bd_design_speeds(const bd_model *md, double *v, int *defaulted);

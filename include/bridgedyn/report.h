@@ -75,6 +75,7 @@ typedef struct {
   long long creation_time;    /* seconds since 1970 UTC; < 0: $SOURCE_DATE_EPOCH
                                  when set, else the current time */
   const char *font_dir;       /* NULL: /usr/share/fonts/truetype/dejavu */
+  const char *rules_dir;      /* NULL: bd_rules_default_dir() (EN band, references) */
   const bd_report_simulation *simulation; /* NULL: computed (bd_report_simulate) */
   int threads;                /* for that computation; 0: OpenMP default */
 } bd_report_params;
@@ -84,7 +85,9 @@ bd_report_params bd_report_params_default(void);
 bd_status bd_report_render(const bd_model *md, const bd_design_result *res,
                            const bd_report_params *p, const char *path, bd_error *err);
 
-/* Pages of the last successful render into *pages (for tests); may be NULL. */
+/* bd_report_render, also giving the sheet's page count and the number of
+ * warnings it lists from the rendering itself (non-finite values printed
+ * "n/a", points left out of plots); pages and warnings may be NULL. */
 bd_status bd_report_render_ex(const bd_model *md, const bd_design_result *res,
                               const bd_report_params *p, const char *path, size_t *pages,
                               size_t *warnings, bd_error *err);

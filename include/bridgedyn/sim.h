@@ -24,6 +24,7 @@
 #include "bridgedyn/error.h"
 #include "bridgedyn/model.h"
 #include "bridgedyn/modes.h"
+#include "bridgedyn/moving_force.h"
 #include "bridgedyn/stats.h"
 #include "bridgedyn/vbi.h"
 
@@ -74,6 +75,12 @@ typedef struct {
 } bd_sim_options;
 
 bd_sim_options bd_sim_options_default(void);
+
+/* The solver parameters of the model's analysis options (defaults where the
+ * file gives none): modes, response grid, moving forces, interaction. */
+bd_modes_params bd_sim_modes_params(const bd_model *md);
+bd_response_params bd_sim_response_params(const bd_model *md);
+bd_mf_params bd_sim_mf_params(const bd_model *md);
 
 /* The bd_vbi_params of the model's analysis options. */
 bd_vbi_params bd_sim_vbi_params(const bd_model *md);

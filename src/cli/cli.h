@@ -46,11 +46,7 @@ void cli_add_program(bd_jdoc *d, const char *command, const bd_model *m);
 /* Write d to path (atomically) or report; returns an exit code. */
 int cli_write_json(bd_jdoc *d, const char *path);
 
-/* The bd_modes_params of the model's analysis options. */
-#include "bridgedyn/modes.h"
 #include "bridgedyn/response.h"
-bd_modes_params cli_modes_params(const bd_model *md);
-bd_response_params cli_response_params(const bd_model *md);
 
 /* Shared output pieces (cmd_simulate.c). */
 extern const char *const cli_daf_definition;

@@ -134,20 +134,7 @@ int cli_write_json(bd_jdoc *d, const char *path) {
   return 0;
 }
 
-bd_modes_params cli_modes_params(const bd_model *md) {
-  bd_modes_params p = bd_modes_params_default();
-  if (md->analysis.n_modes) p.n_modes = md->analysis.n_modes;
-  if (md->analysis.elements_per_span) p.elements_per_span = md->analysis.elements_per_span;
-  p.method = (bd_modes_method)md->analysis.modes_method;
-  return p;
-}
 
-bd_response_params cli_response_params(const bd_model *md) {
-  bd_response_params p = bd_response_params_default();
-  if (md->analysis.sections_per_span) p.sections_per_span = md->analysis.sections_per_span;
-  if (md->analysis.elements_per_span) p.elements_per_span = md->analysis.elements_per_span;
-  return p;
-}
 
 FILE *cli_tmp_open(const char *path, char *tmp, size_t tmp_size, bd_error *err) {
   snprintf(tmp, tmp_size, "%s.tmp.%ld", path, (long)getpid());

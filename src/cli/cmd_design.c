@@ -5,7 +5,8 @@
  * library axle, bd_design_run) and differ in what they print: design a
  * summary of the five steps, codes the comparison table, resonance the
  * resonance table.  --json writes the whole result (keys: README, "design
- * result") whichever command ran.
+ * result") whichever command ran; design -o SHEET.pdf [--template NAME]
+ * renders the calculation sheet of the same result (report.h).
  */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
@@ -14,6 +15,7 @@
 #include <string.h>
 
 #include "bridgedyn/design.h"
+#include "bridgedyn/report.h"
 #include "bridgedyn/rules.h"
 #include "bridgedyn/vehicle_io.h"
 #include "cli.h"
@@ -77,6 +79,8 @@ static void print_design(const bd_design_result *r) {
   const bd_design_frequency *f = &r->frequency;
   printf("Step 1 - frequency: f1 = %.4f Hz (%s), loaded with the design vehicle %.4f Hz\n", f->f1,
          f->modes_method == BD_MODES_CLOSED_FORM ? "closed form" : "finite elements", f->f_loaded);
+  printf("  simple-span formula pi/(2 L^2) sqrt(EI/m), L = %.4g m: %.4f Hz\n", f->ref_L,
+         f->f1_formula);
   if (f->check.has_band && f->check.band_in_range)
     printf("  EN 1991-2 band %.3f .. %.3f Hz: %s\n", f->check.band_lower, f->check.band_upper,
            f->outside_band ? "OUTSIDE the band" : "inside");
@@ -220,6 +224,9 @@ static void json_frequency(bd_jdoc *d, const bd_model *md, const bd_design_resul
   INT(rs, "index", f->ref_span);
   NUM(rs, "length", f->ref_L);
   NUM(rs, "mass", f->ref_mass);
+  NUM(rs, "EI", f->ref_EI);
+  NUM(rs, "mass_per_length", f->ref_m);
+  NUM(o, "f1_formula", f->f1_formula);
   const bd_freqcheck *c = &f->check;
   bd_jnode *cc = bd_jdoc_add_object(d, o, "cross_checks");
   NUM(cc, "span_used", c->L);
@@ -256,10 +263,12 @@ static void json_frequency(bd_jdoc *d, const bd_model *md, const bd_design_resul
   NUM(lf, "f_loaded", f->f_loaded);
 }
 
-static void json_effects(bd_jdoc *d, bd_jnode *o, const char *key, const bd_method1959_effects *e) {
+/* E1..E(n) [%]; n = 3 for the closed forms (E4 has none). */
+static void json_effects(bd_jdoc *d, bd_jnode *o, const char *key, const bd_method1959_effects *e,
+                         size_t n) {
   bd_jnode *x = bd_jdoc_add_object(d, o, key);
   static const char *const lab[BD_M1959_N_EFFECTS] = {"E1", "E2", "E3", "E4"};
-  for (size_t k = 0; k < BD_M1959_N_EFFECTS; k++) NUM(x, lab[k], e->pct[k]);
+  for (size_t k = 0; k < n && k < BD_M1959_N_EFFECTS; k++) NUM(x, lab[k], e->pct[k]);
 }
 
 static void json_speed_effects(bd_jdoc *d, bd_jnode *arr, const bd_design_effect_speed *e) {
@@ -273,7 +282,7 @@ static void json_speed_effects(bd_jdoc *d, bd_jnode *arr, const bd_design_effect
   INT(o, "plank_contact_losses", e->plank_losses);
   NUM(o, "E4", e->e4_pct);
   BOOL(o, "closed_form_defined", e->e1_closed_ok);
-  json_effects(d, o, "closed_form", &e->closed);
+  json_effects(d, o, "closed_form", &e->closed, 3);
 }
 
 static void json_params(bd_jdoc *d, bd_jnode *o, const bd_method1959_params *p) {
@@ -319,9 +328,9 @@ static void json_method(bd_jdoc *d, const bd_design_result *r) {
   bd_jdoc_add_numbers(d, o, "plank_positions", dm->plank_position, BD_DESIGN_PLANK_POSITIONS);
   bd_jnode *ps = bd_jdoc_add_array(d, o, "per_speed");
   for (size_t k = 0; k < dm->n_speeds; k++) json_speed_effects(d, ps, &dm->at[k]);
-  json_effects(d, o, "computed", &dm->computed);
-  json_effects(d, o, "closed_form", &dm->closed_max);
-  json_effects(d, o, "used", &dm->used);
+  json_effects(d, o, "computed", &dm->computed, BD_M1959_N_EFFECTS);
+  json_effects(d, o, "closed_form", &dm->closed_max, 3);
+  json_effects(d, o, "used", &dm->used, BD_M1959_N_EFFECTS);
   bd_jnode *ov = bd_jdoc_add_object(d, o, "overridden");
   static const char *const lab[BD_M1959_N_EFFECTS] = {"E1", "E2", "E3", "E4"};
   for (size_t e = 0; e < BD_M1959_N_EFFECTS; e++) BOOL(ov, lab[e], dm->overridden[e]);
@@ -475,6 +484,7 @@ static int write_json(const char *command, const char *path, const design_job *j
   cli_add_program(d, command, j->md);
   json_rules(d, j);
   INT(NULL, "seed", j->res->seed);
+  STR(NULL, "display_units", j->md->project.us_units ? "US" : "SI");
   bd_jnode *as = bd_jdoc_add_array(d, NULL, "assumptions");
   for (size_t k = 0; k < j->res->n_assumptions; k++) bd_jdoc_push_string(d, as, j->res->assumption[k]);
   json_frequency(d, j->md, j->res);
@@ -487,12 +497,26 @@ static int write_json(const char *command, const char *path, const design_job *j
   return rc;
 }
 
+/* The calculation sheet of the result (report.h). */
+static int write_pdf(const cli_options *o, const design_job *j) {
+  bd_error err;
+  bd_error_init(&err);
+  bd_report_params p = bd_report_params_default();
+  if (o->template_name) p.template_name = o->template_name;
+  p.rules_dir = j->rules_dir;
+  p.threads = o->threads;
+  if (bd_report_render(j->md, j->res, &p, o->pdf_out, &err) != BD_OK) return cli_fail(&err);
+  return 0;
+}
+
 /* ---- the commands ---- */
 
 static int design_command(int argc, char **argv, const char *command,
                           void (*print)(const bd_design_result *)) {
   cli_options o;
-  int rc = cli_parse(argc, argv, command, "json,rules,quiet,threads", &o);
+  const char *allowed = strcmp(command, "design") == 0 ? "json,o,template,rules,quiet,threads"
+                                                        : "json,rules,quiet,threads";
+  int rc = cli_parse(argc, argv, command, allowed, &o);
   if (rc) return rc;
   bd_error err;
   bd_error_init(&err);
@@ -503,6 +527,7 @@ static int design_command(int argc, char **argv, const char *command,
   }
   if (!o.quiet) print(j.res);
   if (o.json_out) rc = write_json(command, o.json_out, &j);
+  if (rc == 0 && o.pdf_out) rc = write_pdf(&o, &j);
   job_free(&j);
   return rc;
 }

@@ -8,6 +8,7 @@
 #include "bridgedyn/freqcheck.h"
 #include "bridgedyn/modes.h"
 #include "bridgedyn/rules.h"
+#include "bridgedyn/sim.h"
 #include "cli.h"
 
 #define SHAPE_SAMPLES 400 /* samples per span for the shape summary */
@@ -146,7 +147,7 @@ static void json_checks(bd_jdoc *d, const bd_freqcheck *c) {
 
 static bd_status solve(const bd_model *md, const cli_options *o, bd_modes **m,
                        bd_freqcheck *chk, bd_error *err) {
-  bd_modes_params p = cli_modes_params(md);
+  bd_modes_params p = bd_sim_modes_params(md);
   bd_status st = bd_modes_solve(&md->bridge, &p, m, err);
   if (st != BD_OK) return st;
   bd_rules *rules = NULL;

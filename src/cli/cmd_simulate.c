@@ -15,6 +15,7 @@
 #include "bridgedyn/modes.h"
 #include "bridgedyn/moving_force.h"
 #include "bridgedyn/response.h"
+#include "bridgedyn/sim.h"
 #include "cli.h"
 
 const char *const cli_daf_definition =
@@ -32,14 +33,6 @@ typedef struct {
   bd_response_params rp;
 } sim_setup;
 
-static bd_mf_params mf_params(const bd_analysis *a) {
-  bd_mf_params p = bd_mf_params_default();
-  if (a->dt > 0) p.dt = a->dt;
-  if (a->steps_per_crossing > 0) p.steps_per_crossing = a->steps_per_crossing;
-  if (a->mode_fraction > 0) p.mode_fraction = a->mode_fraction;
-  p.free_vibration_time = a->free_vibration_time;
-  return p;
-}
 
 static bd_status alloc_response(const sim_setup *s, bd_response **r, bd_error *err) {
   return bd_response_alloc(s->modes, &s->rp, s->md->analysis.output_section,
@@ -281,8 +274,8 @@ int cmd_simulate(int argc, char **argv) {
     free(md);
     return rc;
   }
-  sim_setup s = {md, NULL, mf_params(&md->analysis), cli_response_params(md)};
-  bd_modes_params mp = cli_modes_params(md);
+  sim_setup s = {md, NULL, bd_sim_mf_params(md), bd_sim_response_params(md)};
+  bd_modes_params mp = bd_sim_modes_params(md);
   bd_modes *modes = NULL;
   bd_mf_result *res = calloc(md->speeds.n ? md->speeds.n : 1, sizeof *res);
   bd_status st = res ? bd_modes_solve(&md->bridge, &mp, &modes, &err)

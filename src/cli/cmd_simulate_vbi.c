@@ -222,7 +222,7 @@ static int write_history(const cli_options *o, const bd_model *md, const bd_mode
     one->road.n_profiles = 1; /* profile 0 only */
     st = bd_sim_roads(one, roads, &n, &err);
   }
-  bd_response_params rp = cli_response_params(md);
+  bd_response_params rp = bd_sim_response_params(md);
   if (st == BD_OK)
     st = bd_response_alloc(m, &rp, md->analysis.output_section, md->analysis.n_output_sections,
                            &r, &err);
@@ -254,7 +254,7 @@ static void warnings(const bd_model *md, const bd_sim_speed *res) {
 int cli_simulate_vbi(const cli_options *o, const bd_model *md) {
   bd_error err;
   bd_error_init(&err);
-  bd_modes_params mp = cli_modes_params(md);
+  bd_modes_params mp = bd_sim_modes_params(md);
   bd_modes *m = NULL;
   bd_sim_speed *res = calloc(md->speeds.n ? md->speeds.n : 1, sizeof *res);
   bd_sim_summary sum;
@@ -263,7 +263,7 @@ int cli_simulate_vbi(const cli_options *o, const bd_model *md) {
   so.threads = o->threads;
   so.progress = progress;
   so.progress_ctx = &pc;
-  so.response = cli_response_params(md);
+  so.response = bd_sim_response_params(md);
   bd_status st = res ? bd_modes_solve(&md->bridge, &mp, &m, &err)
                      : bd_error_set(&err, BD_ERR_NOMEM, "simulate", "out of memory");
   if (st == BD_OK) st = bd_sim_run(md, m, &so, res, &sum, &err);

@@ -26,7 +26,8 @@ static const command commands[] = {
      "simulate FILE [--json OUT] [--csv HISTORY] [--history-speed V]\n"
      "                                      DAF of the vehicle over the speeds"},
     {"design", cmd_design,
-     "design FILE [--json OUT]             the five steps of the 1959 design procedure"},
+     "design FILE [--json OUT] [-o SHEET.pdf] [--template NAME]\n"
+     "                                      the five steps of the 1959 design procedure"},
     {"codes", cmd_codes,
      "codes FILE [--json OUT]              the allowance compared with the design codes"},
     {"resonance", cmd_resonance,

@@ -14,8 +14,9 @@
  * sections 1, 7); [HumarKashif1993] eq. (6), (12) and the design envelopes
  * (DOMAIN.md sections 3, 5.1, 5.2); Rayleigh: the first mode with point
  * masses M_j added, kinetic energy w^2 (1 + sum M_j phi_1(x_j)^2) q^2 / 2
- * against unchanged strain energy w1^2 q^2 / 2 (mass-normalised phi_1),
- * an upper bound of the true loaded frequency decrease's complement.
+ * against unchanged strain energy w1^2 q^2 / 2 (mass-normalised phi_1):
+ * Rayleigh's quotient with the unloaded shape, an upper bound of the loaded
+ * first frequency (the vehicle taken as masses rigidly attached).
  */
 #include "bridgedyn/design.h"
 
@@ -73,15 +74,23 @@ size_t bd_design_speeds(const bd_model *md, double *v, int *defaulted) {
     memcpy(v, d->speed, d->n_speeds * sizeof *v);
     return d->n_speeds;
   }
-  size_t n = md->speeds.n;
+  /* The speeds of $.speeds from BD_DESIGN_SPEED_FRACTION of the highest up
+   * (the 1959 effects are those of traffic at highway speed; at crawl speeds
+   * the idealised hub path of the plank excites the axle hop in a way the
+   * paper's tests, above about 15 mph, do not describe). */
+  const bd_speeds *s = &md->speeds;
+  double vmax = s->v[s->n - 1];
+  size_t first = 0;
+  while (first < s->n - 1 && s->v[first] < BD_DESIGN_SPEED_FRACTION * vmax) first++;
+  size_t n = s->n - first;
   if (n <= BD_DESIGN_DEFAULT_SPEEDS) {
-    memcpy(v, md->speeds.v, n * sizeof *v);
+    memcpy(v, s->v + first, n * sizeof *v);
     return n;
   }
   /* first, last and evenly between (by index; the sweep is ascending) */
   for (size_t k = 0; k < BD_DESIGN_DEFAULT_SPEEDS; k++) {
     size_t i = (size_t)lround((double)k * (double)(n - 1) / (BD_DESIGN_DEFAULT_SPEEDS - 1));
-    v[k] = md->speeds.v[i];
+    v[k] = s->v[first + i];
   }
   return BD_DESIGN_DEFAULT_SPEEDS;
 }
@@ -109,29 +118,8 @@ static const bd_provision *find_prov(const bd_design_options *o, const char *id)
   return NULL;
 }
 
-static bd_modes_params modes_params(const bd_model *md) {
-  bd_modes_params p = bd_modes_params_default();
-  if (md->analysis.n_modes) p.n_modes = md->analysis.n_modes;
-  if (md->analysis.elements_per_span) p.elements_per_span = md->analysis.elements_per_span;
-  p.method = (bd_modes_method)md->analysis.modes_method;
-  return p;
-}
 
-static bd_response_params response_params(const bd_model *md) {
-  bd_response_params p = bd_response_params_default();
-  if (md->analysis.sections_per_span) p.sections_per_span = md->analysis.sections_per_span;
-  if (md->analysis.elements_per_span) p.elements_per_span = md->analysis.elements_per_span;
-  return p;
-}
 
-static bd_mf_params mf_params(const bd_analysis *a) {
-  bd_mf_params p = bd_mf_params_default();
-  if (a->dt > 0) p.dt = a->dt;
-  if (a->steps_per_crossing > 0) p.steps_per_crossing = a->steps_per_crossing;
-  if (a->mode_fraction > 0) p.mode_fraction = a->mode_fraction;
-  p.free_vibration_time = a->free_vibration_time;
-  return p;
-}
 
 /* ------------------------------------------------------------------------ */
 /* step 1: frequency                                                         */
@@ -191,6 +179,9 @@ static bd_status step_frequency(const bd_model *md, const bd_design_options *o, 
                                                bd_bridge_support_x(&md->bridge, f->ref_span) +
                                                    0.5 * f->ref_L);
   f->ref_mass = seg->mass * f->ref_L;
+  f->ref_EI = seg->EI;
+  f->ref_m = seg->mass;
+  f->f1_formula = M_PI / (2.0 * f->ref_L * f->ref_L) * sqrt(seg->EI / seg->mass);
   bd_status st = bd_freqcheck_compute(&md->bridge, f->f1, find_prov(o, "en1991-2.freq-limits"),
                                       find_prov(o, "en1991-2.n0-deflection"),
                                       find_prov(o, "en1991-1-4.f2"), &f->check, err);
@@ -304,13 +295,17 @@ static bd_status run_jobs(const job_ctx *c, job *jobs, size_t n, int threads, bd
 #else
   (void)threads;
 #endif
+#ifdef BD_HAVE_OPENMP
 #pragma omp parallel
+#endif
   {
     bd_response *resp = NULL;
     bd_error aerr;
     bd_error_init(&aerr);
     bd_status ast = bd_response_alloc(c->m, &c->rp, NULL, 0, &resp, &aerr);
+#ifdef BD_HAVE_OPENMP
 #pragma omp for schedule(dynamic)
+#endif
     for (long k = 0; k < (long)n; k++) {
       job *j = &jobs[k];
       bd_error_init(&j->err);
@@ -325,7 +320,7 @@ static bd_status run_jobs(const job_ctx *c, job *jobs, size_t n, int threads, bd
   }
   for (size_t k = 0; k < n; k++)
     if (jobs[k].st != BD_OK) {
-      *err = jobs[k].err;
+      if (err) *err = jobs[k].err;
       return jobs[k].st;
     }
   return BD_OK;
@@ -531,8 +526,8 @@ static bd_status step_method(const bd_model *md, const bd_design_options *o, con
   int defaulted = 0;
   dm->n_speeds = bd_design_speeds(md, v, &defaulted);
   if (defaulted)
-    assume(r, "design speeds: not given; %zu speeds of $.speeds (first, last, evenly between)",
-           dm->n_speeds);
+    assume(r, "design speeds: not given; %zu speeds of $.speeds from %.0f%% of the highest up "
+              "(first, last, evenly between)", dm->n_speeds, 100.0 * BD_DESIGN_SPEED_FRACTION);
   r->design_speed_min = v[0];
   r->design_speed_max = v[dm->n_speeds - 1];
   dm->axle_load = dm->params.axle_load;
@@ -549,8 +544,8 @@ static bd_status step_method(const bd_model *md, const bd_design_options *o, con
   c.f1 = f->f1;
   c.axle_load = dm->axle_load;
   c.fraction = dm->pulsating_fraction;
-  c.mf = mf_params(&md->analysis);
-  c.rp = response_params(md);
+  c.mf = bd_sim_mf_params(md);
+  c.rp = bd_sim_response_params(md);
   c.vp_flat = bd_sim_vbi_params(md);
   c.vp_road = c.vp_flat;
   c.vp_road.approach_length = BD_DESIGN_APPROACH;
@@ -599,6 +594,11 @@ static bd_status step_method(const bd_model *md, const bd_design_options *o, con
         env->phi_at = env->phi[k];
       }
     effect_maxima(dm);
+    int undefined = 0;
+    for (size_t is = 0; is < dm->n_speeds; is++) undefined |= !dm->at[is].e1_closed_ok;
+    if (undefined)
+      assume(r, "E1/E2 split: the closed forms need n = v/(2L) < f1; at the speeds where they do "
+                "not apply the simulated rolling effect is counted as E2 (E1 = 0)");
   }
   free(jobs);
   bd_road_free(c.flat);
@@ -622,7 +622,7 @@ static bd_status step_simulation(const bd_model *md, const bd_design_options *o,
   if (!res) return bd_error_set(err, BD_ERR_NOMEM, "bd_design_run", "out of memory");
   bd_sim_options so = bd_sim_options_default();
   so.threads = o->threads;
-  so.response = response_params(md);
+  so.response = bd_sim_response_params(md);
   bd_sim_summary sum;
   bd_status st = bd_sim_run(md, m, &so, res, &sum, err);
   if (st == BD_OK) {
@@ -766,7 +766,7 @@ bd_status bd_design_run(const bd_model *md, const bd_design_options *o, bd_desig
   memset(out, 0, sizeof *out);
   if (md->speeds.n == 0) return bd_error_set(err, BD_ERR_INPUT, "$.speeds", "no speeds given");
   out->seed = (unsigned long)md->road.params.seed;
-  bd_modes_params mp = modes_params(md);
+  bd_modes_params mp = bd_sim_modes_params(md);
   bd_modes *m = NULL;
   bd_status st = bd_modes_solve(&md->bridge, &mp, &m, err);
   if (st == BD_OK) st = step_frequency(md, o, m, out, err);

@@ -23,6 +23,31 @@ bd_sim_options bd_sim_options_default(void) {
   return o;
 }
 
+bd_modes_params bd_sim_modes_params(const bd_model *md) {
+  bd_modes_params p = bd_modes_params_default();
+  if (md->analysis.n_modes) p.n_modes = md->analysis.n_modes;
+  if (md->analysis.elements_per_span) p.elements_per_span = md->analysis.elements_per_span;
+  p.method = (bd_modes_method)md->analysis.modes_method;
+  return p;
+}
+
+bd_response_params bd_sim_response_params(const bd_model *md) {
+  bd_response_params p = bd_response_params_default();
+  if (md->analysis.sections_per_span) p.sections_per_span = md->analysis.sections_per_span;
+  if (md->analysis.elements_per_span) p.elements_per_span = md->analysis.elements_per_span;
+  return p;
+}
+
+bd_mf_params bd_sim_mf_params(const bd_model *md) {
+  const bd_analysis *a = &md->analysis;
+  bd_mf_params p = bd_mf_params_default();
+  if (a->dt > 0) p.dt = a->dt;
+  if (a->steps_per_crossing > 0) p.steps_per_crossing = a->steps_per_crossing;
+  if (a->mode_fraction > 0) p.mode_fraction = a->mode_fraction;
+  p.free_vibration_time = a->free_vibration_time;
+  return p;
+}
+
 bd_vbi_params bd_sim_vbi_params(const bd_model *md) {
   const bd_analysis *a = &md->analysis;
   bd_vbi_params p = bd_vbi_params_default();

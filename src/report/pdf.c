@@ -47,6 +47,8 @@ struct bd_pdf {
   size_t n_pages, cap_pages;
   HPDF_Font font[BD_FONT_COUNT];
   int failed;
+  int saving;                /* inside HPDF_SaveToFile: errors are file errors */
+  char path[1024];           /* target of the save */
   bd_error err;
   bd_pdf_setup setup;
   char text[12][256];        /* copies of the setup strings */
@@ -73,6 +75,12 @@ static void HPDF_STDCALL on_hpdf_error(HPDF_STATUS code, HPDF_STATUS detail, voi
   bd_pdf *d = user;
   if (!d || d->failed) return;
   d->failed = 1;
+  if (d->saving) { /* libharu passes errno as the detail of its file errors */
+    bd_error_set_file(&d->err, d->path);
+    bd_error_set(&d->err, BD_ERR_IO, "bd_pdf_save", "cannot write the PDF: %s (libharu 0x%04X)",
+                 strerror((int)detail), (unsigned)code);
+    return;
+  }
   bd_error_set(&d->err, BD_ERR_REPORT, "libharu",
                "PDF library error 0x%04X (detail %u); see libharu's hpdf_error.h",
                (unsigned)code, (unsigned)detail);
@@ -397,6 +405,7 @@ void bd_pdf_paragraph(bd_pdf *d, bd_pdf_font font, double indent, const char *te
   double width = d->right - d->left - indent;
   const char *s = text ? text : "";
   char buf[1024];
+  set_fill(d, BD_COLOR_BLACK);
   do { /* line by line, so that a paragraph may break across pages */
     size_t n = fit(d, font, size, s, width);
     if (n >= sizeof buf) n = sizeof buf - 1;
@@ -432,6 +441,7 @@ void bd_pdf_formula(bd_pdf *d, const char *text) {
 void bd_pdf_bullet(bd_pdf *d, const char *text) {
   if (d->failed) return;
   bd_pdf_need(d, d->body * LEADING);
+  set_fill(d, BD_COLOR_BLACK);
   bd_pdf_text_at(d, d->left + 6.0, d->y - d->body * LEADING + 0.25 * d->body, BD_FONT_SANS,
                  d->body, BD_ALIGN_LEFT, 0.0, "•");
   bd_pdf_paragraph(d, BD_FONT_SANS, 16.0, text);
@@ -440,6 +450,7 @@ void bd_pdf_bullet(bd_pdf *d, const char *text) {
 
 void bd_pdf_heading(bd_pdf *d, int level, const char *text) {
   if (d->failed) return;
+  set_fill(d, BD_COLOR_BLACK);
   if (level <= 1) {
     double size = d->body + 3.0;
     char buf[512];
@@ -601,7 +612,10 @@ bd_status bd_pdf_save(bd_pdf *d, const char *path, bd_error *err) {
   }
   char tmp[1200];
   snprintf(tmp, sizeof tmp, "%s.tmp%ld", path, (long)getpid());
+  snprintf(d->path, sizeof d->path, "%s", path);
+  d->saving = 1;
   HPDF_STATUS st = HPDF_SaveToFile(d->doc, tmp);
+  d->saving = 0;
   if (st != HPDF_OK || d->failed) {
     remove(tmp);
     bd_error_set_file(&d->err, path);
@@ -686,9 +700,30 @@ const char *bd_pdf_sig(bd_pdf *d, double v, int digits, const char *what) {
     return b;
   }
   double m = v / pow(10.0, (double)e);
-  if (fabs(m) >= 9.9999999) { /* rounding carried into the next decade */
+  if (fabs(m) >= 10.0 - 0.5 * pow(10.0, 1 - digits)) { /* rounds up into the next decade */
     m /= 10.0;
     e++;
+  }
+  char sup[32];
+  superscript(sup, sizeof sup, e);
+  snprintf(b, NUM_MAX, "%.*f×10%s", digits - 1, m, sup);
+  return b;
+}
+
+const char *bd_pdf_sci(bd_pdf *d, double v, int digits, const char *what) {
+  if (!isfinite(v)) return not_available(d, what);
+  if (v == 0.0) return "0";
+  if (digits < 1) digits = 1;
+  int e = (int)floor(log10(fabs(v)));
+  double m = v / pow(10.0, (double)e);
+  if (fabs(m) >= 10.0 - 0.5 * pow(10.0, 1 - digits)) { /* rounds up into the next decade */
+    m /= 10.0;
+    e++;
+  }
+  char *b = ring(d);
+  if (e == 0) {
+    snprintf(b, NUM_MAX, "%.*f", digits - 1, m);
+    return b;
   }
   char sup[32];
   superscript(sup, sizeof sup, e);

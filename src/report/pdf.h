@@ -173,6 +173,8 @@ void bd_pdf_clip_end(bd_pdf *d);
 const char *bd_pdf_num(bd_pdf *d, double v, int decimals, const char *what);
 /* Significant digits, "1.942×10⁹" style for large/small magnitudes. */
 const char *bd_pdf_sig(bd_pdf *d, double v, int digits, const char *what);
+/* Always with a power of ten (probabilities): "6.25×10⁻⁴". */
+const char *bd_pdf_sci(bd_pdf *d, double v, int digits, const char *what);
 /* Value (SI) converted to the display system, with its unit. */
 const char *bd_pdf_qty(bd_pdf *d, double v_si, bd_pdf_quantity q, int decimals,
                        const char *what);

@@ -122,6 +122,10 @@ static void data_range(bd_pdf *d, const bd_plot *p, double r[4]) {
 static void axes(bd_pdf *d, const bd_plot *p, frame *f) {
   double r[4];
   data_range(d, p, r);
+  /* 3 % headroom so that a curve's peak or a marker does not sit on the frame */
+  double pad = 0.03 * (r[3] - r[2]);
+  if (r[2] != 0.0 || !p->y_from_zero) r[2] -= pad;
+  r[3] += pad;
   if (p->fix_x) r[0] = p->xmin, r[1] = p->xmax;
   if (p->fix_y) r[2] = p->ymin, r[3] = p->ymax;
   double tx0, tsx, ty0, tsy;
@@ -306,7 +310,7 @@ bd_status bd_plot_bars(bd_pdf *d, const bd_bars *b) {
   double height = (double)b->n * BAR_ROW + top + PAD_BOTTOM;
   double y0 = bd_pdf_take(d, height);
   double x0 = bd_pdf_column_left(d), W = bd_pdf_column_width(d);
-  double lw = 0.0, lo = 0.0, hi = 0.0;
+  double lw = 0.0, lo = b->base, hi = b->base;
   for (size_t i = 0; i < b->n; i++) {
     double w = bd_pdf_text_width(d, BD_FONT_SANS, AXIS_FONT + 0.5, b->label[i]);
     lw = w > lw ? w : lw;
@@ -316,7 +320,7 @@ bd_status bd_plot_bars(bd_pdf *d, const bd_bars *b) {
   if (lw > 0.45 * W) lw = 0.45 * W;
   double t0, ts;
   size_t nt;
-  bd_plot_ticks(lo, hi * 1.08, TICK_TARGET, &t0, &ts, &nt);
+  bd_plot_ticks(lo, hi + 0.08 * (hi - lo), TICK_TARGET, &t0, &ts, &nt);
   frame f = {x0 + lw + 8.0, y0 + PAD_BOTTOM, W - lw - 8.0 - 34.0,
              height - PAD_BOTTOM - top, t0, t0 + ts * (double)(nt - 1), 0.0, (double)b->n};
   if (b->title) {
@@ -345,7 +349,7 @@ bd_status bd_plot_bars(bd_pdf *d, const bd_bars *b) {
                      BD_ALIGN_LEFT, 0.0, bd_pdf_num(d, b->value[i], b->decimals, b->label[i]));
       continue;
     }
-    double xa = fx(&f, 0.0), xb = fx(&f, b->value[i]);
+    double xa = fx(&f, b->base), xb = fx(&f, b->value[i]);
     bd_pdf_fill_color(d, b->color[i]);
     bd_pdf_stroke_color(d, BD_COLOR_BLACK, 0.4, 0);
     bd_pdf_rect(d, xa < xb ? xa : xb, yc - 0.32 * BAR_ROW, fabs(xb - xa), 0.64 * BAR_ROW, 1, 1);

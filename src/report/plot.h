@@ -71,6 +71,7 @@ typedef struct {
   double value[BD_PLOT_MAX_BARS];
   bd_pdf_color color[BD_PLOT_MAX_BARS];
   int decimals;                /* of the value printed at the bar end */
+  double base;                 /* bars start here (0, or 1 for factors 1 + I) */
   size_t n_ref;                /* reference lines (vertical) */
   double ref[4];
   const char *ref_label[4];
