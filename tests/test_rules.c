@@ -119,6 +119,10 @@ static void test_others(void) {
   bd_test_abs(eval("sia-160.phi", "phi", 8.0), 1.4, 1e-12, "sia-160.phi 8 Hz");
   bd_test_abs(param("as5100.dla", "m1600_moving"), 0.30, 0, "as5100.dla M1600 moving 0.30");
   bd_test_abs(param("bs5400.builtin", "ha_heaviest_axle_impact"), 0.25, 0, "bs5400.builtin HA 25%%");
+  /* concrete moduli (used in tests/test_input_concrete.c) */
+  bd_test_abs(param("en1992-1-1.ecm", "a_GPa"), 22, 0, "en1992-1-1.ecm E_cm = 22 (f_cm/10)^0.3 GPa");
+  bd_test_abs(param("en1992-1-1.ecm", "fcm_offset_MPa"), 8, 0, "en1992-1-1.ecm f_cm = f_ck + 8 MPa");
+  bd_test_abs(param("aci318.ec", "a_psi"), 57000, 0, "aci318.ec E_c = 57000 sqrt(f'c) psi");
 }
 
 /* rules/codes/resonance-bands.json (research findings used by the resonance

@@ -57,6 +57,9 @@ typedef struct {
   double girder_depth; /* [m] */
   double haunch;       /* gap between girder top and slab soffit [m] */
   double superimposed_dead_load; /* surfacing, barriers [kg/m] */
+  double concrete_strength;/* characteristic strength f_ck (EN) or f'c (ACI) [Pa]; 0: E given */
+  char E_rule[32];         /* rule that gave E from the strength ("en1992-1-1.ecm",
+                              "aci318.ec"); "" when E was given */
   /* derived */
   double modular_ratio;    /* n = E_steel / E_concrete [-] (composite) */
   double neutral_axis;     /* height of the composite neutral axis above girder bottom [m] */

@@ -72,14 +72,19 @@ static const char *const keys_bridge[] = {"spans", "supports", "section", "dampi
                                           BD_NOTE_KEYS, NULL};
 static const char *const keys_section_direct[] = {
     "type", "EI", "mass_per_length", "superimposed_dead_load", BD_NOTE_KEYS, NULL};
-static const char *const keys_section_slab[] = {
-    "type", "width", "depth", "E", "density", "superimposed_dead_load", BD_NOTE_KEYS, NULL};
+/* Concrete E may be given by its strength instead ("concrete_strength" with
+ * "E_rule": "en1992-1-1" (default) or "aci318"). */
+#define BD_CONCRETE_KEYS "concrete_strength", "E_rule"
+static const char *const keys_section_slab[] = {"type", "width", "depth", "E", "density",
+                                                "superimposed_dead_load", BD_CONCRETE_KEYS,
+                                                BD_NOTE_KEYS, NULL};
 static const char *const keys_section_composite[] = {
     "type", "deck_width", "slab_thickness", "E_concrete", "concrete_density", "E_steel",
     "steel_density", "n_girders", "girder_area", "girder_I", "girder_depth", "haunch",
-    "superimposed_dead_load", BD_NOTE_KEYS, NULL};
-static const char *const keys_section_properties[] = {
-    "type", "E", "I", "area", "density", "superimposed_dead_load", BD_NOTE_KEYS, NULL};
+    "superimposed_dead_load", BD_CONCRETE_KEYS, BD_NOTE_KEYS, NULL};
+static const char *const keys_section_properties[] = {"type", "E", "I", "area", "density",
+                                                      "superimposed_dead_load", BD_CONCRETE_KEYS,
+                                                      BD_NOTE_KEYS, NULL};
 static const char *const keys_lanes[] = {"count", "width", BD_NOTE_KEYS, NULL};
 /* Every vehicle model accepts the common keys (parse_vehicle_common). */
 #define BD_VEHICLE_KEYS                                                                    \
@@ -583,6 +588,55 @@ static bd_status parse_sdl(bd_in *in, const cJSON *obj, const char *path, double
   return quantity(in, j, p, "kg/m", range_nonneg, out);
 }
 
+/* The concrete modulus: `key_E` as given, or from "concrete_strength" by the
+ * rule named in "E_rule" (rules/codes: en1992-1-1.ecm, aci318.ec; the numbers
+ * are read from the rules files, not held here). */
+static const char *const e_rule_names[] = {"en1992-1-1", "aci318", NULL};
+
+static bd_status e_from_rule(bd_in *in, const char *path, int rule, double fck, double *E) {
+  const char *id = rule == 0 ? "en1992-1-1.ecm" : "aci318.ec";
+  bd_rules *rules = NULL;
+  bd_status st = bd_rules_load(in->rules_dir, &rules, in->err);
+  const bd_provision *p = st == BD_OK ? bd_rules_find(rules, id) : NULL;
+  double a = 0.0, b = 0.0, off = 0.0, ref = 0.0;
+  if (st == BD_OK && (!p || !bd_provision_param(p, "exponent", &b)))
+    st = input_error(in, path, "rule %s is missing from %s/codes", id, in->rules_dir);
+  if (st == BD_OK && rule == 0 &&
+      (!bd_provision_param(p, "a_GPa", &a) || !bd_provision_param(p, "fcm_offset_MPa", &off) ||
+       !bd_provision_param(p, "reference_MPa", &ref)))
+    st = input_error(in, path, "rule %s lacks a_GPa, fcm_offset_MPa or reference_MPa", id);
+  if (st == BD_OK && rule == 1 && !bd_provision_param(p, "a_psi", &a))
+    st = input_error(in, path, "rule %s lacks a_psi", id);
+  if (st == BD_OK) {
+    const double psi = 6894.757293168; /* [Pa] */
+    *E = rule == 0 ? a * 1e9 * pow((fck / 1e6 + off) / ref, b) : a * psi * pow(fck / psi, b);
+  }
+  bd_rules_free(rules);
+  return st;
+}
+
+static bd_status concrete_E(bd_in *in, const cJSON *j, const char *path, const char *key_E,
+                            bd_section *s) {
+  if (member(j, key_E)) {
+    if (member(j, "concrete_strength")) {
+      bd_path p;
+      path_key(p, path, "concrete_strength");
+      return input_error(in, p, "give either '%s' or 'concrete_strength', not both", key_E);
+    }
+    return req_quantity(in, j, path, key_E, "Pa", range_positive, &s->E);
+  }
+  if (!member(j, "concrete_strength"))
+    return missing(in, path, key_E, "a modulus in Pa, or 'concrete_strength' to derive it");
+  int rule = 0;
+  bd_status st = opt_quantity(in, j, path, "concrete_strength", "Pa", range_positive,
+                              &s->concrete_strength);
+  if (st == BD_OK) st = opt_choice(in, j, path, "E_rule", e_rule_names, &rule);
+  if (st == BD_OK) st = e_from_rule(in, path, rule, s->concrete_strength, &s->E);
+  if (st == BD_OK)
+    snprintf(s->E_rule, sizeof s->E_rule, "%s", rule == 0 ? "en1992-1-1.ecm" : "aci318.ec");
+  return st;
+}
+
 static bd_status parse_section_direct(bd_in *in, const cJSON *j, const char *path,
                                       bd_section *s) {
   bd_status st = req_quantity(in, j, path, "EI", "N.m2", range_positive, &s->EI);
@@ -599,7 +653,7 @@ static bd_status parse_section_slab(bd_in *in, const cJSON *j, const char *path,
                                     bd_section *s) {
   bd_status st = req_quantity(in, j, path, "width", "m", range_positive, &s->width);
   if (st == BD_OK) st = req_quantity(in, j, path, "depth", "m", range_positive, &s->depth);
-  if (st == BD_OK) st = req_quantity(in, j, path, "E", "Pa", range_positive, &s->E);
+  if (st == BD_OK) st = concrete_E(in, j, path, "E", s);
   if (st == BD_OK)
     st = req_quantity(in, j, path, "density", "kg/m^3", range_positive, &s->density);
   if (st == BD_OK) st = parse_sdl(in, j, path, &s->superimposed_dead_load);
@@ -614,7 +668,7 @@ static bd_status parse_section_composite(bd_in *in, const cJSON *j, const char *
   bd_status st = req_quantity(in, j, path, "deck_width", "m", range_positive, &s->width);
   if (st == BD_OK)
     st = req_quantity(in, j, path, "slab_thickness", "m", range_positive, &s->depth);
-  if (st == BD_OK) st = req_quantity(in, j, path, "E_concrete", "Pa", range_positive, &s->E);
+  if (st == BD_OK) st = concrete_E(in, j, path, "E_concrete", s);
   if (st == BD_OK)
     st = req_quantity(in, j, path, "concrete_density", "kg/m^3", range_positive,
                       &s->density);
@@ -636,7 +690,7 @@ static bd_status parse_section_composite(bd_in *in, const cJSON *j, const char *
 
 static bd_status parse_section_properties(bd_in *in, const cJSON *j, const char *path,
                                           bd_section *s) {
-  bd_status st = req_quantity(in, j, path, "E", "Pa", range_positive, &s->E);
+  bd_status st = concrete_E(in, j, path, "E", s);
   if (st == BD_OK) st = req_quantity(in, j, path, "I", "m^4", range_positive, &s->I);
   if (st == BD_OK) st = req_quantity(in, j, path, "area", "m^2", range_positive, &s->area);
   if (st == BD_OK)
