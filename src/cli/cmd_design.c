@@ -200,6 +200,10 @@ static void json_section(bd_jdoc *d, bd_jnode *o, const bd_section *s) {
     break;
   }
   NUM(in, "superimposed_dead_load", s->superimposed_dead_load);
+  if (s->E_rule[0]) {
+    NUM(in, "concrete_strength", s->concrete_strength);
+    bd_jdoc_add_string(d, in, "E_rule", s->E_rule);
+  }
   bd_jnode *dv = bd_jdoc_add_object(d, o, "derived");
   NUM(dv, "EI", s->EI);
   NUM(dv, "mass_per_length", s->mass_per_length);
