@@ -493,6 +493,43 @@ static void test_rules_file(const bd_method1959_params *def) {
   free(text);
 }
 
+/* Another code loading: HL-93 (rule method-1959.loading-hl93).  Hand values at
+ * 100 ft: one 32 kip axle at midspan 32 x 25 = 800 kip ft; HS20 truck 1520 kip ft
+ * (tests/test_influence.c); tandem 2 x 25 kip at 4 ft: 25 (25 + 23) = 1200 kip ft;
+ * lane 0.64 x 100^2 / 8 = 800 kip ft; per lane max(1520, 1200) + 800 = 2320;
+ * 2 lanes 4640; r = 800 / 4640 = 0.172414 (exact statics: tolerance 1e-9). */
+static void test_hl93(void) {
+  bd_rules *rs = NULL;
+  bd_error err;
+  bd_error_init(&err);
+  if (bd_rules_load(BD_SOURCE_DIR "/rules", &rs, &err) != BD_OK) {
+    bd_test(0, "load rules: %s", err.message);
+    return;
+  }
+  bd_method1959_params q;
+  bd_status st = bd_method1959_params_from_rules(
+      bd_rules_find(rs, BD_METHOD1959_ID_PROBABILITIES), bd_rules_find(rs, BD_METHOD1959_ID_COMBINATIONS),
+      bd_rules_find(rs, BD_METHOD1959_ID_TRAFFIC), bd_rules_find(rs, BD_METHOD1959_ID_ABSORPTION),
+      bd_rules_find(rs, "method-1959.loading-hl93"), &q, &err);
+  bd_test_int(st, BD_OK, "method-1959.loading-hl93 accepted as the loading (%s)", err.message);
+  bd_test_int(q.combine_truck_and_lane, 1, "HL-93: truck + lane");
+  bd_method1959_ratio r;
+  st = bd_method1959_axle_ratio(100 * 0.3048, &q, &r, &err);
+  bd_test_int(st, BD_OK, "HL-93 r(100 ft)");
+  const double kipft = 4448.2216152605 * 0.3048;
+  bd_test_rel(r.tandem_moment / kipft, 1200.0, 1e-9, "HL-93 tandem moment 1200 kip ft at 100 ft");
+  bd_test_rel(r.design_moment / kipft, 4640.0, 1e-9, "HL-93 design moment 2 x (1520 + 800) kip ft");
+  bd_test_rel(r.r, 800.0 / 4640.0, 1e-9, "HL-93 r(100 ft) = 0.1724");
+  /* a provision that is not a loading is still refused as the loading */
+  bd_error_init(&err);
+  st = bd_method1959_params_from_rules(
+      bd_rules_find(rs, BD_METHOD1959_ID_PROBABILITIES), bd_rules_find(rs, BD_METHOD1959_ID_COMBINATIONS),
+      bd_rules_find(rs, BD_METHOD1959_ID_TRAFFIC), bd_rules_find(rs, BD_METHOD1959_ID_ABSORPTION),
+      bd_rules_find(rs, "aasho.impact"), &q, &err);
+  bd_test_int(st, BD_ERR_RULES, "aasho.impact refused as the loading");
+  bd_rules_free(rs);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   bd_method1959_params p = bd_method1959_params_default();
@@ -507,5 +544,6 @@ int main(void) {
   test_threshold(&p);
   test_input_errors(&p);
   test_rules_file(&p);
+  test_hl93();
   return bd_test_summary();
 }

@@ -12,7 +12,8 @@
  * defect, a skipped one hides a regression).
  *
  * Usage: test_report [--render INPUT.json OUT.pdf [TEMPLATE]] (the second
- * form writes a sheet for looking at).
+ * form writes a sheet for looking at; with BD_TEST_KEEP set, the test's
+ * PDFs are kept in /tmp/bd_test_report_PID).
  */
 #define _POSIX_C_SOURCE 200809L
 #include <gsl/gsl_errno.h>
@@ -130,17 +131,24 @@ static size_t blank_pages(const char *pdf, size_t *blank) {
   return pages;
 }
 
-static int contains_word_nan_inf(const char *text) {
+static const char *find_nan_inf(const char *text) {
   static const char *const bad[] = {"nan", "NaN", "NAN", "inf", "Inf", "INF"};
   for (size_t k = 0; k < 6; k++) {
     for (const char *p = strstr(text, bad[k]); p; p = strstr(p + 1, bad[k])) {
       int before = p == text || !((p[-1] >= 'a' && p[-1] <= 'z') || (p[-1] >= 'A' && p[-1] <= 'Z'));
       char a = p[3];
       int after = !((a >= 'a' && a <= 'z') || (a >= 'A' && a <= 'Z'));
-      if (before && after) return 1;
+      if (before && after) return p;
     }
   }
-  return 0;
+  return NULL;
+}
+
+/* 1 when the text holds "nan" or "inf" as a word; prints where. */
+static int contains_word_nan_inf(const char *text) {
+  const char *p = find_nan_inf(text);
+  if (p) printf("  nan/inf found here: '%.40s'\n", p > text + 20 ? p - 20 : text);
+  return p != NULL;
 }
 
 /* ---- formatting and ticks ------------------------------------------------------- */
@@ -307,6 +315,19 @@ static bd_status synthetic(const char *path, const char *font_dir, bd_page_size 
   b.ref_label[0] = "DAF";
   b.ref_color[0] = BD_COLOR_RED;
   bd_plot_bars(d, &b);
+  /* degenerate plots must still draw a frame, not fail: no series, all NaN,
+   * one point, a zero range; and a word wider than its column */
+  bd_plot q;
+  bd_plot_init(&q, "Empty plot", "x", "y");
+  bd_plot_draw(d, &q, 120.0);
+  double nx[3] = {NAN, NAN, NAN}, one[1] = {2.0}, flat[3] = {1.0, 1.0, 1.0}, fx3[3] = {0.0, 1.0, 2.0};
+  bd_plot_init(&q, "Degenerate plot", "x", "y");
+  bd_plot_add(&q, BD_PLOT_LINE, nx, nx, NULL, 3, BD_COLOR_BLUE, "all missing");
+  bd_plot_add(&q, BD_PLOT_POINTS, one, one, NULL, 1, BD_COLOR_RED, "one point");
+  bd_plot_add(&q, BD_PLOT_LINE, fx3, flat, NULL, 3, BD_COLOR_GREEN, "flat");
+  bd_plot_draw(d, &q, 120.0);
+  bd_pdf_text(d, "0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef"
+                 "0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef-end-of-long-word");
   bd_status st = bd_pdf_save(d, path, err);
   size_t w = bd_pdf_warning_count(d);
   bd_test(w >= 2, "plot NaN and bar NaN reported as warnings (%zu)", w);
@@ -336,6 +357,8 @@ static void test_synthetic(void) {
     bd_test_contains(text, "0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef", "title block: checksum");
     bd_test(!contains_word_nan_inf(text), "no nan/inf in the text");
     bd_test_contains(text, "n/a", "the NaN bar prints n/a");
+    bd_test_contains(text, "Degenerate plot", "degenerate plot drawn");
+    bd_test_contains(text, "-end-of-long-word", "a word wider than the column is cut, not lost");
     free(text);
   }
   size_t blank = 0, pages = blank_pages(a, &blank);
@@ -672,6 +695,7 @@ int main(int argc, char **argv) {
   test_cli("examples/humar-96ft-us.json"); /* the fastest design run */
   char cmd[512];
   snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-  run(cmd);
+  if (getenv("BD_TEST_KEEP")) printf("NOTE: outputs kept in %s\n", tmpdir); /* for looking at them */
+  else run(cmd);
   return bd_test_summary();
 }

@@ -164,6 +164,8 @@ static void test_method1959(void) {
   bd_test_abs(param("method-1959.loading", "lane_kip_per_ft"), 0.64, 0, "method-1959.loading lane 0.64 kip/ft");
   bd_test_abs(param("method-1959.loading", "lane_moment_kip"), 18, 0, "method-1959.loading lane 18 kip (moment)");
   bd_test_abs(param("method-1959.loading", "lanes"), 2, 0, "method-1959.loading 2 lanes");
+  bd_test_abs(param("method-1959.loading-hl93", "combine_truck_and_lane"), 1, 0, "method-1959.loading-hl93 truck + lane");
+  bd_test_abs(param("method-1959.loading-hl93", "tandem_axle_kip"), 25, 0, "method-1959.loading-hl93 tandem 2 x 25 kip");
 }
 
 static void expect_rules_error(const char *text, const char *path_part, const char *what) {

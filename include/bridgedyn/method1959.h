@@ -107,6 +107,11 @@ typedef struct {
   double lane_load;                /* uniform lane load [N/m] */
   double lane_moment_load;         /* concentrated load for moment [N] */
   size_t n_lanes;                  /* loaded lanes */
+  /* Other code loadings (a provision "method-1959.loading-NAME"): */
+  int combine_truck_and_lane;      /* 0: truck or lane, whichever governs (AASHO);
+                                      1: truck (or tandem) + lane (AASHTO HL-93) */
+  double tandem_axle;              /* each axle of a tandem alternative [N] (0: none) */
+  double tandem_spacing;           /* [m] */
 } bd_method1959_params;
 
 /* The paper's values (and this project's documented model choices), the
@@ -140,7 +145,8 @@ typedef struct {
   double truck_moment;  /* largest midspan moment of one design truck [N m] */
   double lane_moment;   /* midspan moment of the lane loading, one lane [N m] */
   double design_moment; /* n_lanes x max(truck, lane) [N m] */
-  int lane_governs;     /* 1 when the lane loading governs */
+  int lane_governs;     /* 1 when the lane loading governs (truck-or-lane rule) */
+  double tandem_moment; /* midspan moment of the tandem alternative, one lane [N m] */
   double r;             /* axle_moment / design_moment [-] */
 } bd_method1959_ratio;
 

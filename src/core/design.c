@@ -415,6 +415,13 @@ static void collect_speed(const bd_model *md, const job_ctx *c, const job *jobs,
   (void)c;
 }
 
+/* The provision of the design live load: method-1959.loading (H20-S16, the
+ * paper's) unless design.loading names another ("hl93"). */
+static const char *loading_id(const bd_model *md) {
+  return strcmp(md->design.loading, "hl93") == 0 ? "method-1959.loading-hl93"
+                                                 : BD_METHOD1959_ID_LOADING;
+}
+
 /* The 1959 parameters: rules/codes/hrb1959.json (or the paper's defaults),
  * then the input's overrides. */
 static bd_status method_params(const bd_model *md, const bd_design_options *o,
@@ -422,7 +429,7 @@ static bd_status method_params(const bd_model *md, const bd_design_options *o,
   const bd_provision *pr[5] = {
       find_prov(o, BD_METHOD1959_ID_PROBABILITIES), find_prov(o, BD_METHOD1959_ID_COMBINATIONS),
       find_prov(o, BD_METHOD1959_ID_TRAFFIC), find_prov(o, BD_METHOD1959_ID_ABSORPTION),
-      find_prov(o, BD_METHOD1959_ID_LOADING)};
+      find_prov(o, loading_id(md))};
   bd_status st = BD_OK;
   if (pr[0] && pr[1] && pr[2] && pr[3] && pr[4]) {
     st = bd_method1959_params_from_rules(pr[0], pr[1], pr[2], pr[3], pr[4], p, err);
@@ -455,8 +462,13 @@ static bd_status method_params(const bd_model *md, const bd_design_options *o,
     assume(r, "lanes: not given; the 1959 design loading on %zu lanes (method-1959.loading), "
               "the paper's two-lane bridge", p->n_lanes);
   }
-  assume(r, "design live load of r(L) and p_full(L): H20-S16 truck or lane loading, whichever "
-            "governs (method-1959.loading)");
+  if (strcmp(md->design.loading, "hl93") == 0)
+    assume(r, "design live load of r(L) and p_full(L): AASHTO HL-93, the larger of truck and "
+              "tandem plus the lane load (method-1959.loading-hl93), chosen by design.loading");
+  else
+    assume(r, "design live load of r(L) and p_full(L): H20-S16 truck or lane loading, whichever "
+              "governs (method-1959.loading)%s",
+           md->design.loading[0] ? "" : "; design.loading not given");
   st = bd_method1959_params_check(p, err);
   return st;
 }

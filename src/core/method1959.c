@@ -223,7 +223,9 @@ static bd_status take_count(const bd_provision *p, const char *name, double lo,
 
 static bd_status need_provision(const bd_provision *p, const char *id, bd_error *err) {
   if (!p) return bd_error_set(err, BD_ERR_RULES, id, "provision \"%s\" not found in the rules", id);
-  if (strcmp(p->id, id) != 0) {
+  /* the loading may be any "method-1959.loading*" provision (other code loadings) */
+  int loading = strcmp(id, BD_METHOD1959_ID_LOADING) == 0;
+  if (loading ? strncmp(p->id, id, strlen(id)) != 0 : strcmp(p->id, id) != 0) {
     bd_error_set_file(err, p->file);
     return bd_error_set(err, BD_ERR_RULES, id, "expected provision \"%s\", got \"%s\"", id, p->id);
   }
@@ -309,6 +311,14 @@ static bd_status from_loading(const bd_provision *pl, bd_method1959_params *q, b
   q->truck_axle_offset[0] = 0.0;
   q->truck_axle_offset[1] = s1;
   q->truck_axle_offset[2] = s1 + s2;
+  /* optional: other code loadings (absent = the AASHO truck-or-lane rule) */
+  double c = 0.0, ta = 0.0, ts = 0.0;
+  q->combine_truck_and_lane = bd_provision_param(pl, "combine_truck_and_lane", &c) && c != 0.0;
+  if (bd_provision_param(pl, "tandem_axle_kip", &ta) &&
+      (take(pl, "tandem_axle_kip", RANGE_POSITIVE, M1959_KIP, "kip", &q->tandem_axle, err) ||
+       take(pl, "tandem_spacing_ft", RANGE_POSITIVE, M1959_FT, "ft", &ts, err)))
+    return err ? err->code : BD_ERR_RULES;
+  q->tandem_spacing = ts;
   return BD_OK;
 }
 
@@ -411,7 +421,9 @@ static double truck_moment(const bd_influence *il, const bd_method1959_params *p
   return e.max;
 }
 
-/* Rule: method-1959.loading (H20-S16 truck or lane loading on each lane). */
+/* Rule: method-1959.loading (H20-S16 truck or lane loading on each lane), or
+ * another code loading method-1959.loading-NAME (e.g. HL-93: the larger of
+ * truck and tandem, plus the lane load). */
 static bd_status ratio_with(const bd_influence *il, double span, const bd_method1959_params *p,
                             bd_method1959_ratio *out, bd_error *err) {
   bd_method1959_ratio r;
@@ -420,8 +432,15 @@ static bd_status ratio_with(const bd_influence *il, double span, const bd_method
   r.axle_moment = p->axle_load * bd_influence_eval(il, 0, 0.5 * span);
   r.truck_moment = truck_moment(il, p);
   r.lane_moment = lane_moment(il, span, p->lane_load, p->lane_moment_load);
-  r.lane_governs = r.lane_moment > r.truck_moment;
-  r.design_moment = (double)p->n_lanes * (r.lane_governs ? r.lane_moment : r.truck_moment);
+  if (p->tandem_axle > 0.0) {
+    const double tf[2] = {p->tandem_axle, p->tandem_axle}, to[2] = {0.0, p->tandem_spacing};
+    r.tandem_moment = bd_influence_extreme(il, 0, tf, to, 2, 0.0).max;
+  }
+  double vehicle = fmax(r.truck_moment, r.tandem_moment);
+  r.lane_governs = !p->combine_truck_and_lane && r.lane_moment > vehicle;
+  double lane = p->combine_truck_and_lane ? vehicle + r.lane_moment
+                                          : (r.lane_governs ? r.lane_moment : vehicle);
+  r.design_moment = (double)p->n_lanes * lane;
   r.r = r.axle_moment / r.design_moment;
   if (!(isfinite(r.r) && r.r > 0.0))
     return bd_error_set(err, BD_ERR_NUMERIC, "bd_method1959_axle_ratio",

@@ -125,7 +125,9 @@ static const char *const keys_feature_gap[] = {"type", "position", "depth", "wid
 static const char *const keys_design[] = {
     "speeds", "n_axles", "effects", "p_full", "r", "absorption", "probabilities",
     "features", "material", "pedestrians", "peak_acceleration", "joint_distance",
-    "axle_vehicle", "vehicle_frequency", "wheel_radius", BD_NOTE_KEYS, NULL};
+    "axle_vehicle", "vehicle_frequency", "wheel_radius", "loading", BD_NOTE_KEYS, NULL};
+/* Design live loads of r(L) and p_full(L): provision method-1959.loading[-NAME]. */
+static const char *const design_loading_names[] = {"h20-s16", "hl93", NULL};
 /* E1..E4 in the order of bd_method1959_effect. */
 static const char *const keys_design_effects[] = {"E1", "E2", "E3", "E4", BD_NOTE_KEYS, NULL};
 /* The order of bd_design_spec.probability[] (design.h, bd_design_probability_name). */
@@ -1791,6 +1793,10 @@ static bd_status parse_design(bd_in *in, const cJSON *j, bd_model *m) {
     s->has_joint_distance = 1;
     st = opt_quantity(in, j, path, "joint_distance", "m", range_nonneg, &s->joint_distance);
   }
+  int loading = -1;
+  if (st == BD_OK) st = opt_choice(in, j, path, "loading", design_loading_names, &loading);
+  if (st == BD_OK && loading >= 0)
+    snprintf(s->loading, sizeof s->loading, "%s", design_loading_names[loading]);
   if (st == BD_OK) st = opt_text(in, j, path, "axle_vehicle", s->axle_vehicle, sizeof s->axle_vehicle);
   if (st == BD_OK && s->axle_vehicle[0] && !library_id_ok(s->axle_vehicle))
     st = input_error(in, "$.design.axle_vehicle",

@@ -178,6 +178,8 @@ static void runs(bd_pdf *d, const frame *f, const bd_plot_series *s, double *X, 
   size_t m = 0;
   for (size_t i = 0; i <= s->n; i++) {
     int ok = i < s->n && isfinite(s->x[i]) && isfinite(s->y[i]) && (!s->y2 || isfinite(s->y2[i]));
+    if (ok && s->kind == BD_PLOT_POINTS) /* unclipped: keep them inside the axes */
+      ok = s->x[i] >= f->xmin && s->x[i] <= f->xmax && s->y[i] >= f->ymin && s->y[i] <= f->ymax;
     if (ok) {
       X[m] = fx(f, s->x[i]);
       Y[m] = fy(f, s->y[i]);
@@ -224,6 +226,9 @@ static void series(bd_pdf *d, const frame *f, const bd_plot *p) {
   double *X = buf, *Y = buf + 2 * nmax, *Y2 = buf + 4 * nmax;
   bd_pdf_clip_begin(d, f->x0, f->y0, f->w, f->h);
   for (int pass = 0; pass < 3; pass++) { /* bands, then lines, then points */
+    /* markers are not clipped, so that one on the frame shows whole; those
+     * outside the axes are left out in runs() */
+    if (pass == 2) bd_pdf_clip_end(d);
     for (size_t k = 0; k < p->n; k++) {
       const bd_plot_series *s = &p->s[k];
       int order = s->kind == BD_PLOT_BAND ? 0 : s->kind == BD_PLOT_POINTS ? 2 : 1;
@@ -238,7 +243,6 @@ static void series(bd_pdf *d, const frame *f, const bd_plot *p) {
       runs(d, f, s, X, Y, Y2);
     }
   }
-  bd_pdf_clip_end(d);
   free(buf);
 }
 
