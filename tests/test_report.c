@@ -98,7 +98,8 @@ static char *pdf_text(const char *pdf) {
 static size_t blank_pages(const char *pdf, size_t *blank) {
   char cmd[4096], base[512];
   snprintf(base, sizeof base, "%s/pg", tmpdir);
-  snprintf(cmd, sizeof cmd, "rm -f '%s'-*.pgm; pdftoppm -r 40 -gray '%s' '%s' 2>/dev/null", base, pdf, base);
+  snprintf(cmd, sizeof cmd, "rm -f '%s'-*.pgm; pdftoppm -r 40 -gray '%s' '%s' 2>/dev/null", base, pdf,
+           base);
   *blank = 0;
   if (run(cmd) != 0) return 0;
   size_t pages = 0;
@@ -124,7 +125,8 @@ static size_t blank_pages(const char *pdf, size_t *blank) {
     size_t npx = (size_t)wdt * (size_t)hgt, ink = 0;
     /* the title block alone is ink: count pixels below the top 15% */
     size_t start = npx * 15 / 100;
-    for (size_t i = start; i < npx && (size_t)(px - (const unsigned char *)data) + i < n; i++) ink += px[i] < 200;
+    for (size_t i = start; i < npx && (size_t)(px - (const unsigned char *)data) + i < n; i++)
+      ink += px[i] < 200;
     if (ink < 200) (*blank)++;
     free(data);
   }
@@ -184,15 +186,18 @@ static void test_format(void) {
   bd_test(d != NULL, "bd_pdf_alloc with the DejaVu fonts (%s)", err.message);
   if (!d) return;
   bd_test_contains(bd_pdf_num(d, 2.6644, 3, "f1"), "2.664", "fixed decimals");
-  bd_test(strcmp(bd_pdf_num(d, -0.0001, 2, "x"), "0.00") == 0, "no negative zero: %s", bd_pdf_num(d, -0.0001, 2, "x"));
+  bd_test(strcmp(bd_pdf_num(d, -0.0001, 2, "x"), "0.00") == 0, "no negative zero: %s",
+          bd_pdf_num(d, -0.0001, 2, "x"));
   bd_test_int((long)bd_pdf_warning_count(d), 0, "no warning for finite values");
   bd_test(strcmp(bd_pdf_num(d, NAN, 3, "the test value"), "n/a") == 0, "NaN prints n/a");
   bd_test(strcmp(bd_pdf_qty(d, INFINITY, BD_Q_LENGTH, 2, "inf length"), "n/a") == 0, "inf prints n/a");
   bd_test_int((long)bd_pdf_warning_count(d), 2, "each non-finite value is a warning");
   bd_test_contains(bd_pdf_warning(d, 0), "the test value", "the warning names the quantity");
   /* 1.942e9 with 4 significant digits: superscript exponent */
-  bd_test(strcmp(bd_pdf_sig(d, 1.942e9, 4, "EI"), "1.942×10⁹") == 0, "sig: %s", bd_pdf_sig(d, 1.942e9, 4, "EI"));
-  bd_test(strcmp(bd_pdf_sig(d, 0.16093, 4, "I"), "0.1609") == 0, "sig small: %s", bd_pdf_sig(d, 0.16093, 4, "I"));
+  bd_test(strcmp(bd_pdf_sig(d, 1.942e9, 4, "EI"), "1.942×10⁹") == 0, "sig: %s",
+          bd_pdf_sig(d, 1.942e9, 4, "EI"));
+  bd_test(strcmp(bd_pdf_sig(d, 0.16093, 4, "I"), "0.1609") == 0, "sig small: %s",
+          bd_pdf_sig(d, 0.16093, 4, "I"));
   bd_test(strcmp(bd_pdf_sig(d, 9.99996e-5, 3, "x"), "1.00×10⁻⁴") == 0, "sig rounding carry: %s",
           bd_pdf_sig(d, 9.99996e-5, 3, "x"));
   bd_test_contains(bd_pdf_qty(d, 27.7778, BD_Q_SPEED, 1, "v"), "100.0 km/h", "SI speed display");
@@ -209,16 +214,18 @@ static void test_format(void) {
 }
 
 static void test_ticks(void) {
-  static const double cases[][2] = {{0.0, 1.0}, {0.93, 1.37}, {-3.2, 17.9}, {4.0, 100.0}, {1.0, 1.0}, {1e-6, 3e-6}};
+  static const double cases[][2] = {{0.0, 1.0},   {0.93, 1.37}, {-3.2, 17.9},
+                                    {4.0, 100.0}, {1.0, 1.0},   {1e-6, 3e-6}};
   for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
     double t0, st;
     size_t n;
     bd_plot_ticks(cases[k][0], cases[k][1], 6, &t0, &st, &n);
     double last = t0 + st * (double)(n - 1);
     double mant = st / pow(10.0, floor(log10(st) + 1e-12));
-    int nice = fabs(mant - 1) < 1e-9 || fabs(mant - 2) < 1e-9 || fabs(mant - 2.5) < 1e-9 || fabs(mant - 5) < 1e-9;
-    bd_test(t0 <= cases[k][0] + 1e-12 && last >= cases[k][1] - 1e-12, "ticks [%g, %g] cover [%g, %g]", t0, last,
-            cases[k][0], cases[k][1]);
+    int nice = fabs(mant - 1) < 1e-9 || fabs(mant - 2) < 1e-9 || fabs(mant - 2.5) < 1e-9 ||
+               fabs(mant - 5) < 1e-9;
+    bd_test(t0 <= cases[k][0] + 1e-12 && last >= cases[k][1] - 1e-12, "ticks [%g, %g] cover [%g, %g]",
+            t0, last, cases[k][0], cases[k][1]);
     bd_test(nice, "tick step %g is 1, 2, 2.5 or 5 x 10^k", st);
     bd_test(n >= 3 && n <= 13, "tick count %zu near the target 6", n);
   }
@@ -239,15 +246,19 @@ static void test_templates(void) {
   st = bd_template_load(NULL, "summary", &t, &err);
   bd_test_int(st, BD_OK, "templates/summary.json loads (%s)", err.message);
   bd_error_init(&err);
-  st = bd_template_parse("{\"sections\": [{\"id\": \"a\", \"blocks\": []}], \"colour\": 1}", "t.json", &t, &err);
+  st = bd_template_parse("{\"sections\": [{\"id\": \"a\", \"blocks\": []}], \"colour\": 1}", "t.json",
+                         &t, &err);
   bd_test_int(st, BD_ERR_INPUT, "unknown template key rejected");
   bd_test_contains(err.where, "$.colour", "its JSON path");
   bd_error_init(&err);
-  st = bd_template_parse("{\"page\": \"A3\", \"sections\": [{\"id\": \"a\", \"blocks\": []}]}", "t.json", &t, &err);
+  st = bd_template_parse("{\"page\": \"A3\", \"sections\": [{\"id\": \"a\", \"blocks\": []}]}", "t.json",
+                         &t, &err);
   bd_test_int(st, BD_ERR_INPUT, "page A3 rejected");
   bd_test_contains(err.where, "$.page", "its JSON path");
   bd_error_init(&err);
-  st = bd_template_parse("{\"margins_mm\": {\"left\": 1}, \"sections\": [{\"id\": \"a\", \"blocks\": []}]}", "t.json", &t, &err);
+  st = bd_template_parse(
+      "{\"margins_mm\": {\"left\": 1}, \"sections\": [{\"id\": \"a\", \"blocks\": []}]}", "t.json", &t,
+      &err);
   bd_test_int(st, BD_ERR_INPUT, "1 mm margin rejected (5-50 mm)");
   bd_test_contains(err.message, "got 1", "message gives the value");
   bd_error_init(&err);
@@ -268,17 +279,21 @@ static bd_status synthetic(const char *path, const char *font_dir, bd_page_size 
   bd_pdf *d = bd_pdf_alloc(&su, err);
   if (!d) return err->code;
   bd_pdf_heading(d, 1, "Synthetic section");
-  bd_pdf_text(d, "Greek and symbols: α = 0.107, φ = 0.62, κ = 0.372, 45° ramp, ± 2 σ, √(EI/m), f₁ ≤ 5 Hz.");
+  bd_pdf_text(d,
+              "Greek and symbols: α = 0.107, φ = 0.62, κ = 0.372, 45° ramp, ± 2 σ, √(EI/m), f₁ ≤ 5 Hz.");
   bd_pdf_formula(d, "f_1 = (1² π / (2 L²)) √(EI / m) = 2.664 Hz");
-  bd_pdf_bullet(d, "A bullet that is long enough to wrap onto a second line of the column, so that the "
-                   "wrapping code runs: lorem ipsum dolor sit amet, consectetur adipiscing elit, sed do.");
-  bd_pdf_table t = {3, {1, 2, 2}, {BD_ALIGN_LEFT, BD_ALIGN_RIGHT, BD_ALIGN_LEFT}, {"Row", "Value", "Note"}, 0.0};
+  bd_pdf_bullet(d,
+                "A bullet that is long enough to wrap onto a second line of the column, so that the "
+                "wrapping code runs: lorem ipsum dolor sit amet, consectetur adipiscing elit, sed do.");
+  bd_pdf_table t = {
+      3, {1, 2, 2}, {BD_ALIGN_LEFT, BD_ALIGN_RIGHT, BD_ALIGN_LEFT}, {"Row", "Value", "Note"}, 0.0};
   bd_pdf_table_begin(d, &t);
   for (int i = 0; i < 90; i++) { /* long enough to break across pages */
     char a[16], b[32];
     snprintf(a, sizeof a, "row %d", i + 1);
     snprintf(b, sizeof b, "%s", bd_pdf_num(d, 0.5 * i, 2, "row value"));
-    const char *c[3] = {a, b, i % 7 == 0 ? "a note long enough to wrap inside its narrow table column" : ""};
+    const char *c[3] = {a, b,
+                        i % 7 == 0 ? "a note long enough to wrap inside its narrow table column" : ""};
     bd_pdf_table_row(d, c, i % 11 == 0 ? BD_ROW_FLAG : BD_ROW_NORMAL);
   }
   bd_pdf_table_end(d);
@@ -326,8 +341,10 @@ static bd_status synthetic(const char *path, const char *font_dir, bd_page_size 
   bd_plot_add(&q, BD_PLOT_POINTS, one, one, NULL, 1, BD_COLOR_RED, "one point");
   bd_plot_add(&q, BD_PLOT_LINE, fx3, flat, NULL, 3, BD_COLOR_GREEN, "flat");
   bd_plot_draw(d, &q, 120.0);
-  bd_pdf_text(d, "0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef"
-                 "0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef-end-of-long-word");
+  bd_pdf_text(
+      d,
+      "0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef"
+      "0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef-end-of-long-word");
   bd_status st = bd_pdf_save(d, path, err);
   size_t w = bd_pdf_warning_count(d);
   bd_test(w >= 2, "plot NaN and bar NaN reported as warnings (%zu)", w);
@@ -354,7 +371,8 @@ static void test_synthetic(void) {
     bd_test_contains(text, "row 90", "last row of the long table");
     bd_test_contains(text, "Synthetic plot", "plot title is text");
     bd_test_contains(text, "B. Checker", "title block: checker");
-    bd_test_contains(text, "0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef", "title block: checksum");
+    bd_test_contains(text, "0123456789abcdef0123456789abcdef0123456789abcdef0123456789abcdef",
+                     "title block: checksum");
     bd_test(!contains_word_nan_inf(text), "no nan/inf in the text");
     bd_test_contains(text, "n/a", "the NaN bar prints n/a");
     bd_test_contains(text, "Degenerate plot", "degenerate plot drawn");
@@ -378,7 +396,8 @@ static void test_synthetic(void) {
   synthetic(b, NULL, BD_PAGE_A4, &err);
   size_t na = 0, nb = 0;
   char *da = read_all(a, &na), *db = read_all(b, &nb);
-  bd_test(da && db && na == nb && memcmp(da, db, na) == 0, "two renders are byte-identical (%zu, %zu bytes)", na, nb);
+  bd_test(da && db && na == nb && memcmp(da, db, na) == 0,
+          "two renders are byte-identical (%zu, %zu bytes)", na, nb);
   bd_test(da && strstr(da, "D:20260101000000Z") != NULL, "fixed creation date in the info dictionary");
   free(da);
   free(db);
@@ -464,11 +483,11 @@ static bd_status design(const char *input, design_run *j, bd_error *err) {
 }
 
 /* The number as the sheet prints it must be in the text. */
-#define EXPECT(text, what, fmt, v)                                   \
-  do {                                                               \
-    char want_[96];                                                  \
-    snprintf(want_, sizeof want_, fmt, v);                           \
-    bd_test_contains(text, want_, "%s printed as %s", what, want_);  \
+#define EXPECT(text, what, fmt, v)                                  \
+  do {                                                              \
+    char want_[96];                                                 \
+    snprintf(want_, sizeof want_, fmt, v);                          \
+    bd_test_contains(text, want_, "%s printed as %s", what, want_); \
   } while (0)
 
 static void check_sheet(const char *input, const char *template_name) {
@@ -477,7 +496,8 @@ static void check_sheet(const char *input, const char *template_name) {
   bd_error_init(&err);
   bd_template tpl_expect;
   size_t max_pages = 0;
-  if (bd_template_load(NULL, template_name, &tpl_expect, &err) == BD_OK) max_pages = tpl_expect.max_pages;
+  if (bd_template_load(NULL, template_name, &tpl_expect, &err) == BD_OK)
+    max_pages = tpl_expect.max_pages;
   bd_test(max_pages > 0, "template %s states max_pages", template_name);
   bd_status st = design(input, &j, &err);
   bd_test_int(st, BD_OK, "%s: design runs (%s)", input, err.message);
@@ -494,8 +514,8 @@ static void check_sheet(const char *input, const char *template_name) {
   st = bd_report_render_ex(j.md, j.res, &p, pdf, &pages, &warnings, &err);
   bd_test_int(st, BD_OK, "%s/%s: sheet rendered (%s)", input, template_name, err.message);
   bd_test(qpdf_ok(pdf), "%s/%s: qpdf --check passes", input, template_name);
-  bd_test(pages >= 2 && pages <= max_pages, "%s/%s: %zu pages within the template's 2..%zu", input, template_name,
-          pages, max_pages);
+  bd_test(pages >= 2 && pages <= max_pages, "%s/%s: %zu pages within the template's 2..%zu", input,
+          template_name, pages, max_pages);
   size_t blank = 0, seen = blank_pages(pdf, &blank);
   bd_test_int((long)seen, (long)pages, "pdftoppm sees every page");
   bd_test_int((long)blank, 0, "%s/%s: no blank page", input, template_name);
@@ -505,17 +525,21 @@ static void check_sheet(const char *input, const char *template_name) {
     bd_template t;
     bd_error_init(&err);
     if (bd_template_load(NULL, template_name, &t, &err) == BD_OK)
-      for (size_t i = 0; i < t.n_sections; i++) bd_test_contains(text, t.section[i].title, "section title present");
+      for (size_t i = 0; i < t.n_sections; i++)
+        bd_test_contains(text, t.section[i].title, "section title present");
     const bd_design_result *r = j.res;
-    if (strcmp(template_name, "full") == 0) EXPECT(text, "f1", "f_1 = %.3f Hz", r->frequency.f1);
-    else EXPECT(text, "f1", "%.3f Hz", r->frequency.f1);
+    if (strcmp(template_name, "full") == 0)
+      EXPECT(text, "f1", "f_1 = %.3f Hz", r->frequency.f1);
+    else
+      EXPECT(text, "f1", "%.3f Hz", r->frequency.f1);
     EXPECT(text, "1959 allowance", "%.2f %%", r->method.method.allowance_pct);
     EXPECT(text, "simulated mean DAF", "%.4f", r->simulation.daf_mean);
     EXPECT(text, "simulated characteristic DAF", "%.4f", r->simulation.daf_char);
     if (strcmp(template_name, "full") == 0) {
       EXPECT(text, "Humar-Kashif envelope", "DAF = %.4f", r->envelope.envelope);
       for (size_t i = 0; i < r->codes.n_rows; i++)
-        if (r->codes.row[i].has_factor) EXPECT(text, r->codes.row[i].rule_id, "%.3f", r->codes.row[i].factor);
+        if (r->codes.row[i].has_factor)
+          EXPECT(text, r->codes.row[i].rule_id, "%.3f", r->codes.row[i].factor);
       bd_test_contains(text, "Assumptions", "assumptions listed");
       EXPECT(text, "step 4: simulated end-shear DAF", "%.4f", r->members.daf_reaction);
     }
@@ -538,9 +562,10 @@ static void check_sheet(const char *input, const char *template_name) {
   /* the later renders reuse one simulation (the first computed its own) */
   bd_report_simulation *sim = bd_report_simulation_alloc();
   bd_error_init(&err);
-  bd_test(sim && bd_report_simulate(j.md, j.res, 0, sim, &err) == BD_OK, "bd_report_simulate (%s)", err.message);
-  bd_test(sim && sim->n_hist > 10 && sim->n_speeds == j.md->speeds.n, "history and sweep recorded (%zu points)",
-          sim ? sim->n_hist : 0);
+  bd_test(sim && bd_report_simulate(j.md, j.res, 0, sim, &err) == BD_OK, "bd_report_simulate (%s)",
+          err.message);
+  bd_test(sim && sim->n_hist > 10 && sim->n_speeds == j.md->speeds.n,
+          "history and sweep recorded (%zu points)", sim ? sim->n_hist : 0);
   p.simulation = sim;
   /* project.page wins over the template's page size */
   if (strcmp(template_name, "summary") == 0) {
@@ -564,7 +589,8 @@ static void check_sheet(const char *input, const char *template_name) {
     j.md->vehicles[0].initial_bounce = 4.33; /* V-B3 of DOMAIN.md: A_v > 1, loss of contact */
     size_t w = 0;
     bd_error_init(&err);
-    bd_test_int(bd_report_render_ex(j.md, j.res, &p, nanpdf, NULL, &w, &err), BD_OK, "sheet with a NaN result rendered");
+    bd_test_int(bd_report_render_ex(j.md, j.res, &p, nanpdf, NULL, &w, &err), BD_OK,
+                "sheet with a NaN result rendered");
     bd_test(w >= 1, "the NaN is counted as a warning (%zu)", w);
     char *nt = pdf_text(nanpdf);
     bd_test(nt && strstr(nt, "n/a") != NULL, "the NaN prints n/a");
@@ -643,8 +669,8 @@ static void test_cli(const char *input) {
     bd_test(0, "CLI binary %s exists", exe);
     return;
   }
-  snprintf(cmd, sizeof cmd, "SOURCE_DATE_EPOCH=%lld '%s' design '%s' --quiet -o '%s' > /dev/null 2>&1", FIXED_TIME, exe,
-           input, pdf);
+  snprintf(cmd, sizeof cmd, "SOURCE_DATE_EPOCH=%lld '%s' design '%s' --quiet -o '%s' > /dev/null 2>&1",
+           FIXED_TIME, exe, input, pdf);
   int rc = run(cmd);
   /* Until the design command takes -o (cmd_design.c, another module), it
    * answers with a usage error (exit 2): say so rather than fail here. */
@@ -680,8 +706,10 @@ int main(int argc, char **argv) {
   }
   snprintf(self_dir, sizeof self_dir, "%s", argv[0]);
   char *slash = strrchr(self_dir, '/');
-  if (slash) *slash = '\0';
-  else snprintf(self_dir, sizeof self_dir, ".");
+  if (slash)
+    *slash = '\0';
+  else
+    snprintf(self_dir, sizeof self_dir, ".");
   snprintf(tmpdir, sizeof tmpdir, "/tmp/bd_test_report_%ld", (long)getpid());
   mkdir(tmpdir, 0700);
   test_format();
@@ -695,7 +723,9 @@ int main(int argc, char **argv) {
   test_cli("examples/humar-96ft-us.json"); /* the fastest design run */
   char cmd[512];
   snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-  if (getenv("BD_TEST_KEEP")) printf("NOTE: outputs kept in %s\n", tmpdir); /* for looking at them */
-  else run(cmd);
+  if (getenv("BD_TEST_KEEP"))
+    printf("NOTE: outputs kept in %s\n", tmpdir); /* for looking at them */
+  else
+    run(cmd);
   return bd_test_summary();
 }

@@ -69,6 +69,9 @@
 #define BD_DESIGN_MAX_ASSUMPTIONS 40
 #define BD_DESIGN_TEXT 320
 #define BD_DESIGN_HK_POINTS 26       /* phi = 0, 0.1, ..., 2.5 */
+/* Below this S/L the envelope uses one sprung mass (seed 001: S/L <= 0.05
+ * gives about the single-mass value), above it a two-axle body. */
+#define BD_DESIGN_HK_MIN_S_OVER_L 0.05
 #define BD_DESIGN_HK_PHI_MAX 2.5     /* seed 001 practical range of phi */
 #define BD_DESIGN_PLANK_POSITIONS 3  /* start, middle, end of the middle fifth */
 #define BD_DESIGN_DEFAULT_SPEEDS 5   /* design speeds taken from $.speeds */

@@ -233,6 +233,7 @@ typedef struct {
   bd_mf_params mf;
   bd_response_params rp;
   double env_mass;                     /* Humar-Kashif vehicle mass [kg] */
+  double env_spacing;                  /* its axle spacing S [m] (0: one sprung mass) */
   double env_phi[BD_DESIGN_HK_POINTS];
   double f1;
 } job_ctx;
@@ -277,9 +278,21 @@ static bd_status run_job(const job_ctx *c, bd_response *resp, job *j) {
     double phi = c->env_phi[j->index];
     /* phi = 0: a spring of zero stiffness carries the weight as a constant
      * force (the moving-force limit of the sprung mass) */
-    if (phi <= 0.0) return run_mf(c, resp, c->env_mass * BD_VEHICLE_GRAVITY, j->speed, j);
+    double W = c->env_mass * BD_VEHICLE_GRAVITY;
+    if (phi <= 0.0 && c->env_spacing <= 0.0) return run_mf(c, resp, W, j->speed, j);
     bd_vehicle v;
-    bd_status st = bd_vehicle_sprung_mass(c->env_mass, phi * c->f1, 0.0, &v, &j->err);
+    bd_status st;
+    if (phi <= 0.0) { /* two constant half-weights S apart */
+      const double force[2] = {0.5 * W, 0.5 * W}, offset[2] = {0.0, c->env_spacing};
+      st = bd_vehicle_forces(force, offset, 2, &v, &j->err);
+    } else if (c->env_spacing > 0.0) {
+      /* seed 001 section 5.3 two-axle body: a1 = 1/2, pitch index I^ = 1 (pitch
+       * matters little there; S/L matters a lot) */
+      st = bd_vehicle_two_axle(c->env_mass, phi * c->f1, 0.0, c->env_spacing, 0.5, 1.0, &v,
+                               &j->err);
+    } else {
+      st = bd_vehicle_sprung_mass(c->env_mass, phi * c->f1, 0.0, &v, &j->err);
+    }
     if (st != BD_OK) return st;
     return run_vbi(c, resp, &v, NULL, &c->vp_flat, j->speed, 0.0, j);
   }
@@ -574,7 +587,12 @@ static bd_status step_method(const bd_model *md, const bd_design_options *o, con
   env->kappa = env->vehicle_mass / f->ref_mass;
   env->speed = r->design_speed_max;
   env->alpha = env->speed / (2.0 * f->ref_L * f->f1);
-  env->s_over_l = 0.0;
+  /* S/L of the design vehicle (first to last axle); below 0.05 seed 001 finds
+   * the single-mass value, so one sprung mass is used there. */
+  double S = md->vehicle.n_axles > 1
+                 ? md->vehicle.offset[md->vehicle.n_axles - 1] - md->vehicle.offset[0] : 0.0;
+  env->s_over_l = S / f->ref_L;
+  c.env_spacing = env->s_over_l >= BD_DESIGN_HK_MIN_S_OVER_L ? S : 0.0;
   c.env_mass = env->vehicle_mass;
   for (size_t k = 0; k < BD_DESIGN_HK_POINTS; k++)
     c.env_phi[k] = env->phi[k] = BD_DESIGN_HK_PHI_MAX * (double)k / (BD_DESIGN_HK_POINTS - 1);
@@ -619,9 +637,18 @@ static bd_status step_method(const bd_model *md, const bd_design_options *o, con
     assume(r, "E3 oscillating axle: initial bounce A_v = +-%.3g (pulsating force over the spring "
               "load, seed 001 eq. (12)), the larger of the two signs, minus the run with A_v = 0",
            dm->pulsating_fraction);
-    assume(r, "Humar-Kashif envelope: the design vehicle as one undamped sprung mass "
-              "(kappa = %.4g), alpha at the highest design speed, %d values of phi in [0, %.3g]",
-           env->kappa, BD_DESIGN_HK_POINTS, BD_DESIGN_HK_PHI_MAX);
+    if (c.env_spacing > 0.0)
+      assume(r, "Humar-Kashif envelope: the design vehicle as an undamped two-axle body "
+                "(seed 001 section 5.3: S/L = %.3g from its first to last axle, a1 = 0.5, pitch "
+                "index 1; kappa = %.4g), alpha at the highest design speed, %d values of phi "
+                "in [0, %.3g]",
+             env->s_over_l, env->kappa, BD_DESIGN_HK_POINTS, BD_DESIGN_HK_PHI_MAX);
+    else
+      assume(r, "Humar-Kashif envelope: the design vehicle as one undamped sprung mass "
+                "(kappa = %.4g; S/L = %.3g < %.3g), alpha at the highest design speed, %d "
+                "values of phi in [0, %.3g]",
+             env->kappa, env->s_over_l, BD_DESIGN_HK_MIN_S_OVER_L, BD_DESIGN_HK_POINTS,
+             BD_DESIGN_HK_PHI_MAX);
     st = evaluate_method(md, r, err);
   }
   return st;

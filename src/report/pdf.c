@@ -28,16 +28,16 @@
 #include <time.h>
 #include <unistd.h>
 
-#define R(x) ((HPDF_REAL)(x))
-#define PT_PER_M (72.0 / 0.0254)
-#define TB_ROW 15.0          /* title block row height [pt] */
-#define TB_ROWS 3
-#define TB_GAP 12.0          /* title block to text [pt] */
-#define LEADING 1.32         /* line spacing / font size */
-#define CELL_PAD 2.5         /* table cell padding [pt] */
-#define MAX_WARNINGS 64
-#define WARNING_MAX 160
-#define NUM_MAX 64
+#define R(x)             ((HPDF_REAL)(x))
+#define PT_PER_M         (72.0 / 0.0254)
+#define TB_ROW           15.0 /* title block row height [pt] */
+#define TB_ROWS          3
+#define TB_GAP           12.0 /* title block to text [pt] */
+#define LEADING          1.32 /* line spacing / font size */
+#define CELL_PAD         2.5  /* table cell padding [pt] */
+#define MAX_WARNINGS     64
+#define WARNING_MAX      160
+#define NUM_MAX          64
 #define DEFAULT_FONT_DIR "/usr/share/fonts/truetype/dejavu"
 
 struct bd_pdf {
@@ -47,16 +47,16 @@ struct bd_pdf {
   size_t n_pages, cap_pages;
   HPDF_Font font[BD_FONT_COUNT];
   int failed;
-  int saving;                /* inside HPDF_SaveToFile: errors are file errors */
-  char path[1024];           /* target of the save */
+  int saving;      /* inside HPDF_SaveToFile: errors are file errors */
+  char path[1024]; /* target of the save */
   bd_error err;
   bd_pdf_setup setup;
-  char text[12][256];        /* copies of the setup strings */
-  double page_w, page_h;     /* [pt] */
+  char text[12][256];              /* copies of the setup strings */
+  double page_w, page_h;           /* [pt] */
   double left, right, top, bottom; /* text column edges [pt] */
-  double y;                  /* cursor: top of the next block [pt] */
-  double body;               /* body font size [pt] */
-  size_t section;            /* level-1 heading counter */
+  double y;                        /* cursor: top of the next block [pt] */
+  double body;                     /* body font size [pt] */
+  size_t section;                  /* level-1 heading counter */
   /* open table */
   int in_table;
   bd_pdf_table table;
@@ -82,8 +82,8 @@ static void HPDF_STDCALL on_hpdf_error(HPDF_STATUS code, HPDF_STATUS detail, voi
     return;
   }
   bd_error_set(&d->err, BD_ERR_REPORT, "libharu",
-               "PDF library error 0x%04X (detail %u); see libharu's hpdf_error.h",
-               (unsigned)code, (unsigned)detail);
+               "PDF library error 0x%04X (detail %u); see libharu's hpdf_error.h", (unsigned)code,
+               (unsigned)detail);
 }
 
 void bd_pdf_fail(bd_pdf *d, bd_status code, const char *where, const char *msg) {
@@ -100,12 +100,12 @@ bd_status bd_pdf_status(const bd_pdf *d) {
 /* ---- colours and fonts -------------------------------------------------- */
 
 static const double palette[BD_COLOR_COUNT][3] = {
-    {0.00, 0.00, 0.00}, {0.12, 0.30, 0.70}, {0.80, 0.12, 0.12}, {0.10, 0.55, 0.20},
-    {0.90, 0.50, 0.05}, {0.45, 0.45, 0.45}, {0.50, 0.20, 0.60}, {0.78, 0.85, 0.96},
-    {0.98, 0.85, 0.85}, {0.90, 0.90, 0.90}, {0.82, 0.93, 0.82}, {1.00, 1.00, 1.00}, {1.00, 0.95, 0.70}};
+    {0.00, 0.00, 0.00}, {0.12, 0.30, 0.70}, {0.80, 0.12, 0.12}, {0.10, 0.55, 0.20}, {0.90, 0.50, 0.05},
+    {0.45, 0.45, 0.45}, {0.50, 0.20, 0.60}, {0.78, 0.85, 0.96}, {0.98, 0.85, 0.85}, {0.90, 0.90, 0.90},
+    {0.82, 0.93, 0.82}, {1.00, 1.00, 1.00}, {1.00, 0.95, 0.70}};
 
-static const char *const font_file[BD_FONT_COUNT] = {
-    "DejaVuSans.ttf", "DejaVuSans-Bold.ttf", "DejaVuSans-Oblique.ttf", "DejaVuSansMono.ttf"};
+static const char *const font_file[BD_FONT_COUNT] = {"DejaVuSans.ttf", "DejaVuSans-Bold.ttf",
+                                                     "DejaVuSans-Oblique.ttf", "DejaVuSansMono.ttf"};
 
 static int file_exists(const char *path) {
   FILE *f = fopen(path, "rb");
@@ -122,8 +122,8 @@ static void load_fonts(bd_pdf *d) {
     if (!file_exists(path)) {
       if (k == BD_FONT_SANS) {
         char msg[1200];
-        snprintf(msg, sizeof msg,
-                 "font %s not found (install the Debian package fonts-dejavu-core)", path);
+        snprintf(msg, sizeof msg, "font %s not found (install the Debian package fonts-dejavu-core)",
+                 path);
         bd_pdf_fail(d, BD_ERR_REPORT, "bd_pdf_alloc", msg);
         return;
       }
@@ -147,8 +147,8 @@ static void set_info(bd_pdf *d) {
   time_t t = (time_t)d->setup.creation_time;
   struct tm tmv;
   if (!gmtime_r(&t, &tmv)) memset(&tmv, 0, sizeof tmv);
-  HPDF_Date date = {tmv.tm_year + 1900, tmv.tm_mon + 1, tmv.tm_mday, tmv.tm_hour, tmv.tm_min,
-                    tmv.tm_sec, 'Z', 0, 0};
+  HPDF_Date date = {
+      tmv.tm_year + 1900, tmv.tm_mon + 1, tmv.tm_mday, tmv.tm_hour, tmv.tm_min, tmv.tm_sec, 'Z', 0, 0};
   HPDF_SetInfoDateAttr(d->doc, HPDF_INFO_CREATION_DATE, date);
   HPDF_SetInfoDateAttr(d->doc, HPDF_INFO_MOD_DATE, date);
   HPDF_SetInfoAttr(d->doc, HPDF_INFO_CREATOR, d->setup.program);
@@ -165,10 +165,10 @@ bd_pdf *bd_pdf_alloc(const bd_pdf_setup *s, bd_error *err) {
   }
   bd_error_init(&d->err);
   d->setup = *s;
-  const char **str[] = {&d->setup.header,     &d->setup.project,      &d->setup.bridge_id,
-                        &d->setup.designer,   &d->setup.checker,      &d->setup.date,
-                        &d->setup.program,    &d->setup.input_file,   &d->setup.input_sha256,
-                        &d->setup.title,      &d->setup.font_dir};
+  const char **str[] = {&d->setup.header,   &d->setup.project,    &d->setup.bridge_id,
+                        &d->setup.designer, &d->setup.checker,    &d->setup.date,
+                        &d->setup.program,  &d->setup.input_file, &d->setup.input_sha256,
+                        &d->setup.title,    &d->setup.font_dir};
   for (size_t k = 0; k < sizeof str / sizeof str[0]; k++) {
     int was_null = *str[k] == NULL;
     *str[k] = keep(d, k, *str[k]);
@@ -266,8 +266,8 @@ static void set_fill(bd_pdf *d, bd_pdf_color c) {
   HPDF_Page_SetRGBFill(d->page, R(palette[c][0]), R(palette[c][1]), R(palette[c][2]));
 }
 
-void bd_pdf_text_at(bd_pdf *d, double x, double y, bd_pdf_font font, double size,
-                    bd_pdf_align align, double angle_deg, const char *text) {
+void bd_pdf_text_at(bd_pdf *d, double x, double y, bd_pdf_font font, double size, bd_pdf_align align,
+                    double angle_deg, const char *text) {
   if (d->failed || !text || !text[0]) return;
   double w = bd_pdf_text_width(d, font, size, text);
   double shift = align == BD_ALIGN_RIGHT ? w : align == BD_ALIGN_CENTER ? 0.5 * w : 0.0;
@@ -286,9 +286,12 @@ void bd_pdf_stroke_color(bd_pdf *d, bd_pdf_color c, double width, int dashed) {
   static const HPDF_UINT16 dot[] = {1, 2};
   HPDF_Page_SetRGBStroke(d->page, R(palette[c][0]), R(palette[c][1]), R(palette[c][2]));
   HPDF_Page_SetLineWidth(d->page, R(width));
-  if (dashed == 1) HPDF_Page_SetDash(d->page, dash, 2, 0);
-  else if (dashed == 2) HPDF_Page_SetDash(d->page, dot, 2, 0);
-  else HPDF_Page_SetDash(d->page, NULL, 0, 0);
+  if (dashed == 1)
+    HPDF_Page_SetDash(d->page, dash, 2, 0);
+  else if (dashed == 2)
+    HPDF_Page_SetDash(d->page, dot, 2, 0);
+  else
+    HPDF_Page_SetDash(d->page, NULL, 0, 0);
 }
 
 void bd_pdf_fill_color(bd_pdf *d, bd_pdf_color c) {
@@ -321,16 +324,21 @@ void bd_pdf_polygon(bd_pdf *d, const double *x, const double *y, size_t n) {
 void bd_pdf_rect(bd_pdf *d, double x, double y, double w, double h, int fill, int stroke) {
   if (d->failed) return;
   HPDF_Page_Rectangle(d->page, R(x), R(y), R(w), R(h));
-  if (fill && stroke) HPDF_Page_FillStroke(d->page);
-  else if (fill) HPDF_Page_Fill(d->page);
-  else HPDF_Page_Stroke(d->page);
+  if (fill && stroke)
+    HPDF_Page_FillStroke(d->page);
+  else if (fill)
+    HPDF_Page_Fill(d->page);
+  else
+    HPDF_Page_Stroke(d->page);
 }
 
 void bd_pdf_circle(bd_pdf *d, double x, double y, double r, int fill) {
   if (d->failed) return;
   HPDF_Page_Circle(d->page, R(x), R(y), R(r));
-  if (fill) HPDF_Page_FillStroke(d->page);
-  else HPDF_Page_Stroke(d->page);
+  if (fill)
+    HPDF_Page_FillStroke(d->page);
+  else
+    HPDF_Page_Stroke(d->page);
 }
 
 void bd_pdf_clip_begin(bd_pdf *d, double x, double y, double w, double h) {
@@ -434,16 +442,14 @@ void bd_pdf_textf(bd_pdf *d, const char *fmt, ...) {
   bd_pdf_text(d, buf);
 }
 
-void bd_pdf_formula(bd_pdf *d, const char *text) {
-  bd_pdf_paragraph(d, BD_FONT_MONO, 14.0, text);
-}
+void bd_pdf_formula(bd_pdf *d, const char *text) { bd_pdf_paragraph(d, BD_FONT_MONO, 14.0, text); }
 
 void bd_pdf_bullet(bd_pdf *d, const char *text) {
   if (d->failed) return;
   bd_pdf_need(d, d->body * LEADING);
   set_fill(d, BD_COLOR_BLACK);
-  bd_pdf_text_at(d, d->left + 6.0, d->y - d->body * LEADING + 0.25 * d->body, BD_FONT_SANS,
-                 d->body, BD_ALIGN_LEFT, 0.0, "•");
+  bd_pdf_text_at(d, d->left + 6.0, d->y - d->body * LEADING + 0.25 * d->body, BD_FONT_SANS, d->body,
+                 BD_ALIGN_LEFT, 0.0, "•");
   bd_pdf_paragraph(d, BD_FONT_SANS, 16.0, text);
   bd_pdf_space(d, 0.15 * d->body);
 }
@@ -468,8 +474,7 @@ void bd_pdf_heading(bd_pdf *d, int level, const char *text) {
     bd_pdf_space(d, 0.5 * size);
     bd_pdf_need(d, 60.0);
     d->y -= size * LEADING;
-    bd_pdf_text_at(d, d->left, d->y + 0.25 * size, BD_FONT_BOLD, size, BD_ALIGN_LEFT, 0.0,
-                   text);
+    bd_pdf_text_at(d, d->left, d->y + 0.25 * size, BD_FONT_BOLD, size, BD_ALIGN_LEFT, 0.0, text);
     d->y -= 0.2 * size;
   }
 }
@@ -491,8 +496,7 @@ static double row_height(bd_pdf *d, const char *const *cells, bd_pdf_font font) 
   return (double)lines * size * LEADING + 2.0 * CELL_PAD;
 }
 
-static void draw_row(bd_pdf *d, const char *const *cells, bd_pdf_font font, double h,
-                     int shade) {
+static void draw_row(bd_pdf *d, const char *const *cells, bd_pdf_font font, double h, int shade) {
   double size = table_size(d);
   double y0 = d->y - h;
   if (shade != BD_COLOR_WHITE) {
@@ -502,8 +506,8 @@ static void draw_row(bd_pdf *d, const char *const *cells, bd_pdf_font font, doub
   for (size_t c = 0; c < d->table.n_cols; c++) {
     double w = d->col_x[c + 1] - d->col_x[c] - 2.0 * CELL_PAD;
     set_fill(d, BD_COLOR_BLACK);
-    flow(d, font, size, d->col_x[c] + CELL_PAD, d->y - CELL_PAD - 0.95 * size, w,
-         d->table.align[c], cells[c], 1);
+    flow(d, font, size, d->col_x[c] + CELL_PAD, d->y - CELL_PAD - 0.95 * size, w, d->table.align[c],
+         cells[c], 1);
   }
   bd_pdf_stroke_color(d, BD_COLOR_GREY, 0.3, 0);
   bd_pdf_line(d, d->left, y0, d->right, y0);
@@ -549,7 +553,7 @@ void bd_pdf_table_row(bd_pdf *d, const char *const *cells, int style) {
     bd_pdf_line(d, d->left, d->y, d->right, d->y);
     bd_pdf_new_page(d); /* redraws the header */
   }
-  int shade = style == BD_ROW_FLAG ? BD_COLOR_LIGHT_RED
+  int shade = style == BD_ROW_FLAG    ? BD_COLOR_LIGHT_RED
               : style == BD_ROW_SHADE ? BD_COLOR_LIGHT_GREEN
               : style == BD_ROW_NEAR  ? BD_COLOR_LIGHT_YELLOW
                                       : BD_COLOR_WHITE;
@@ -567,8 +571,8 @@ void bd_pdf_table_end(bd_pdf *d) {
 
 /* ---- title block ----------------------------------------------------------------- */
 
-static void tb_cell(bd_pdf *d, double x, double y, double w, const char *label,
-                    const char *value, bd_pdf_font font, double size) {
+static void tb_cell(bd_pdf *d, double x, double y, double w, const char *label, const char *value,
+                    bd_pdf_font font, double size) {
   bd_pdf_stroke_color(d, BD_COLOR_BLACK, 0.5, 0);
   bd_pdf_rect(d, x, y, w, TB_ROW, 0, 1);
   set_fill(d, BD_COLOR_GREY);
@@ -638,8 +642,7 @@ bd_status bd_pdf_save(bd_pdf *d, const char *path, bd_error *err) {
 void bd_pdf_warn(bd_pdf *d, const char *text) {
   for (size_t i = 0; i < d->n_warnings; i++)
     if (strcmp(d->warning[i], text) == 0) return;
-  if (d->n_warnings < MAX_WARNINGS)
-    snprintf(d->warning[d->n_warnings++], WARNING_MAX, "%s", text);
+  if (d->n_warnings < MAX_WARNINGS) snprintf(d->warning[d->n_warnings++], WARNING_MAX, "%s", text);
 }
 
 size_t bd_pdf_warning_count(const bd_pdf *d) { return d ? d->n_warnings : 0; }
@@ -732,8 +735,8 @@ const char *bd_pdf_sci(bd_pdf *d, double v, int digits, const char *what) {
 }
 
 #define LB_KG 0.45359237
-#define FT_M 0.3048
-#define IN_M 0.0254
+#define FT_M  0.3048
+#define IN_M  0.0254
 #define KIP_N 4448.2216152605
 
 static const struct {
@@ -746,7 +749,7 @@ static const struct {
     [BD_Q_AREA] = {"m²", "in²", 1.0, 1.0 / (IN_M * IN_M)},
     [BD_Q_INERTIA] = {"m⁴", "in⁴", 1.0, 1.0 / (IN_M * IN_M * IN_M * IN_M)},
     [BD_Q_MODULUS] = {"GPa", "ksi", 1e-9, 1.0 / (KIP_N / (IN_M * IN_M))},
-    [BD_Q_DENSITY] = {"kg/m³", "lb/ft³", 1.0, FT_M * FT_M * FT_M / LB_KG},
+    [BD_Q_DENSITY] = {"kg/m³", "lb/ft³", 1.0, FT_M *FT_M *FT_M / LB_KG},
     [BD_Q_MASS_LENGTH] = {"kg/m", "lb/ft", 1.0, FT_M / LB_KG},
     [BD_Q_MASS] = {"t", "kip", 1e-3, 1e-3 / LB_KG},
     [BD_Q_FORCE] = {"kN", "kip", 1e-3, 1.0 / KIP_N},
@@ -768,14 +771,16 @@ double bd_pdf_unit_factor(const bd_pdf *d, bd_pdf_quantity q) {
   return d->setup.us_units ? units[q].f_us : units[q].f_si;
 }
 
-const char *bd_pdf_qty(bd_pdf *d, double v_si, bd_pdf_quantity q, int decimals,
-                       const char *what) {
+const char *bd_pdf_qty(bd_pdf *d, double v_si, bd_pdf_quantity q, int decimals, const char *what) {
   if (!isfinite(v_si)) return not_available(d, what);
   const char *num = bd_pdf_num(d, v_si * bd_pdf_unit_factor(d, q), decimals, what);
   const char *u = bd_pdf_unit(d, q);
   char *b = ring(d);
-  if (!u[0]) snprintf(b, NUM_MAX, "%s", num);
-  else if (q == BD_Q_PERCENT) snprintf(b, NUM_MAX, "%s %%", num);
-  else snprintf(b, NUM_MAX, "%s %s", num, u);
+  if (!u[0])
+    snprintf(b, NUM_MAX, "%s", num);
+  else if (q == BD_Q_PERCENT)
+    snprintf(b, NUM_MAX, "%s %%", num);
+  else
+    snprintf(b, NUM_MAX, "%s %s", num, u);
   return b;
 }

@@ -16,14 +16,14 @@
 #include <string.h>
 
 #define TICK_TARGET 6
-#define TICK_LEN 3.0
-#define AXIS_FONT 7.0
-#define TITLE_FONT 8.5
+#define TICK_LEN    3.0
+#define AXIS_FONT   7.0
+#define TITLE_FONT  8.5
 #define LEGEND_FONT 7.0
-#define PAD_LEFT 44.0
-#define PAD_RIGHT 10.0
-#define PAD_BOTTOM 28.0
-#define BAR_ROW 15.0
+#define PAD_LEFT    44.0
+#define PAD_RIGHT   10.0
+#define PAD_BOTTOM  28.0
+#define BAR_ROW     15.0
 
 void bd_plot_init(bd_plot *p, const char *title, const char *xlabel, const char *ylabel) {
   memset(p, 0, sizeof *p);
@@ -80,7 +80,7 @@ static int tick_decimals(double step) {
 }
 
 typedef struct {
-  double x0, y0, w, h;         /* plot area [pt] */
+  double x0, y0, w, h; /* plot area [pt] */
   double xmin, xmax, ymin, ymax;
 } frame;
 
@@ -99,8 +99,10 @@ static void data_range(bd_pdf *d, const bd_plot *p, double r[4]) {
   size_t bad = 0;
   for (size_t k = 0; k < p->n; k++) {
     const bd_plot_series *s = &p->s[k];
-    if (s->kind == BD_PLOT_HLINE) grow(s->value, &r[2], &r[3]);
-    else if (s->kind == BD_PLOT_VLINE) grow(s->value, &r[0], &r[1]);
+    if (s->kind == BD_PLOT_HLINE)
+      grow(s->value, &r[2], &r[3]);
+    else if (s->kind == BD_PLOT_VLINE)
+      grow(s->value, &r[0], &r[1]);
     for (size_t i = 0; s->kind <= BD_PLOT_POINTS && i < s->n; i++) {
       if (!isfinite(s->x[i]) || !isfinite(s->y[i]) || (s->y2 && !isfinite(s->y2[i]))) bad++;
       grow(s->x[i], &r[0], &r[1]);
@@ -148,8 +150,8 @@ static void axes(bd_pdf *d, const bd_plot *p, frame *f) {
     bd_pdf_stroke_color(d, BD_COLOR_BLACK, 0.6, 0);
     bd_pdf_line(d, X, f->y0, X, f->y0 - TICK_LEN);
     bd_pdf_fill_color(d, BD_COLOR_BLACK);
-    bd_pdf_text_at(d, X, f->y0 - TICK_LEN - AXIS_FONT, BD_FONT_SANS, AXIS_FONT, BD_ALIGN_CENTER,
-                   0.0, bd_pdf_num(d, v, dx, "tick"));
+    bd_pdf_text_at(d, X, f->y0 - TICK_LEN - AXIS_FONT, BD_FONT_SANS, AXIS_FONT, BD_ALIGN_CENTER, 0.0,
+                   bd_pdf_num(d, v, dx, "tick"));
   }
   for (size_t i = 0; i < ny; i++) {
     double v = ty0 + tsy * (double)i;
@@ -173,8 +175,7 @@ static void axes(bd_pdf *d, const bd_plot *p, frame *f) {
 }
 
 /* Runs of finite points, transformed; fn draws each run. */
-static void runs(bd_pdf *d, const frame *f, const bd_plot_series *s, double *X, double *Y,
-                 double *Y2) {
+static void runs(bd_pdf *d, const frame *f, const bd_plot_series *s, double *X, double *Y, double *Y2) {
   size_t m = 0;
   for (size_t i = 0; i <= s->n; i++) {
     int ok = i < s->n && isfinite(s->x[i]) && isfinite(s->y[i]) && (!s->y2 || isfinite(s->y2[i]));
@@ -202,13 +203,15 @@ static void runs(bd_pdf *d, const frame *f, const bd_plot_series *s, double *X, 
       bd_pdf_stroke_color(d, s->color, 0.8, 0);
       bd_pdf_fill_color(d, s->marker == 1 ? s->color : BD_COLOR_WHITE);
       for (size_t j = 0; j < m; j++) {
-        if (s->marker == 2) bd_pdf_rect(d, X[j] - 2.2, Y[j] - 2.2, 4.4, 4.4, 1, 1);
+        if (s->marker == 2)
+          bd_pdf_rect(d, X[j] - 2.2, Y[j] - 2.2, 4.4, 4.4, 1, 1);
         else if (s->marker == 3) {
           double px[4] = {X[j], X[j] + 3.0, X[j], X[j] - 3.0};
           double py[4] = {Y[j] + 3.0, Y[j], Y[j] - 3.0, Y[j]};
           bd_pdf_fill_color(d, s->color);
           bd_pdf_polygon(d, px, py, 4);
-        } else bd_pdf_circle(d, X[j], Y[j], 2.2, 1);
+        } else
+          bd_pdf_circle(d, X[j], Y[j], 2.2, 1);
       }
     }
     m = 0;
@@ -236,8 +239,10 @@ static void series(bd_pdf *d, const frame *f, const bd_plot *p) {
       if (s->kind == BD_PLOT_HLINE || s->kind == BD_PLOT_VLINE) {
         if (!isfinite(s->value)) continue;
         bd_pdf_stroke_color(d, s->color, s->width > 0.0 ? s->width : 1.0, s->dash);
-        if (s->kind == BD_PLOT_HLINE) bd_pdf_line(d, f->x0, fy(f, s->value), f->x0 + f->w, fy(f, s->value));
-        else bd_pdf_line(d, fx(f, s->value), f->y0, fx(f, s->value), f->y0 + f->h);
+        if (s->kind == BD_PLOT_HLINE)
+          bd_pdf_line(d, f->x0, fy(f, s->value), f->x0 + f->w, fy(f, s->value));
+        else
+          bd_pdf_line(d, fx(f, s->value), f->y0, fx(f, s->value), f->y0 + f->h);
         continue;
       }
       runs(d, f, s, X, Y, Y2);
@@ -292,8 +297,8 @@ bd_status bd_plot_draw(bd_pdf *d, const bd_plot *p, double height) {
   double y0 = bd_pdf_take(d, height);
   double x0 = bd_pdf_column_left(d), W = bd_pdf_column_width(d);
   double top = p->title ? TITLE_FONT + 8.0 : 6.0;
-  frame f = {x0 + PAD_LEFT, y0 + PAD_BOTTOM, W - PAD_LEFT - PAD_RIGHT, height - PAD_BOTTOM - top,
-             0, 1, 0, 1};
+  frame f = {
+      x0 + PAD_LEFT, y0 + PAD_BOTTOM, W - PAD_LEFT - PAD_RIGHT, height - PAD_BOTTOM - top, 0, 1, 0, 1};
   if (p->title) {
     bd_pdf_fill_color(d, BD_COLOR_BLACK);
     bd_pdf_text_at(d, x0 + 0.5 * W, y0 + height - TITLE_FONT - 2.0, BD_FONT_BOLD, TITLE_FONT,
@@ -325,8 +330,14 @@ bd_status bd_plot_bars(bd_pdf *d, const bd_bars *b) {
   double t0, ts;
   size_t nt;
   bd_plot_ticks(lo, hi + 0.08 * (hi - lo), TICK_TARGET, &t0, &ts, &nt);
-  frame f = {x0 + lw + 8.0, y0 + PAD_BOTTOM, W - lw - 8.0 - 34.0,
-             height - PAD_BOTTOM - top, t0, t0 + ts * (double)(nt - 1), 0.0, (double)b->n};
+  frame f = {x0 + lw + 8.0,
+             y0 + PAD_BOTTOM,
+             W - lw - 8.0 - 34.0,
+             height - PAD_BOTTOM - top,
+             t0,
+             t0 + ts * (double)(nt - 1),
+             0.0,
+             (double)b->n};
   if (b->title) {
     bd_pdf_fill_color(d, BD_COLOR_BLACK);
     bd_pdf_text_at(d, x0 + 0.5 * W, y0 + height - TITLE_FONT - 2.0, BD_FONT_BOLD, TITLE_FONT,
@@ -338,19 +349,19 @@ bd_status bd_plot_bars(bd_pdf *d, const bd_bars *b) {
     bd_pdf_stroke_color(d, BD_COLOR_LIGHT_GREY, 0.4, 0);
     bd_pdf_line(d, X, f.y0, X, f.y0 + f.h);
     bd_pdf_fill_color(d, BD_COLOR_BLACK);
-    bd_pdf_text_at(d, X, f.y0 - TICK_LEN - AXIS_FONT, BD_FONT_SANS, AXIS_FONT, BD_ALIGN_CENTER,
-                   0.0, bd_pdf_num(d, v, dec, "tick"));
+    bd_pdf_text_at(d, X, f.y0 - TICK_LEN - AXIS_FONT, BD_FONT_SANS, AXIS_FONT, BD_ALIGN_CENTER, 0.0,
+                   bd_pdf_num(d, v, dec, "tick"));
   }
   bd_pdf_text_at(d, f.x0 + 0.5 * f.w, f.y0 - TICK_LEN - 2.0 * AXIS_FONT - 4.0, BD_FONT_SANS,
                  AXIS_FONT + 0.5, BD_ALIGN_CENTER, 0.0, b->xlabel);
   for (size_t i = 0; i < b->n; i++) {
     double yc = fy(&f, (double)(b->n - i) - 0.5); /* first bar on top */
     bd_pdf_fill_color(d, BD_COLOR_BLACK);
-    bd_pdf_text_at(d, f.x0 - 5.0, yc - 0.35 * AXIS_FONT, BD_FONT_SANS, AXIS_FONT + 0.5,
-                   BD_ALIGN_RIGHT, 0.0, b->label[i]);
+    bd_pdf_text_at(d, f.x0 - 5.0, yc - 0.35 * AXIS_FONT, BD_FONT_SANS, AXIS_FONT + 0.5, BD_ALIGN_RIGHT,
+                   0.0, b->label[i]);
     if (!isfinite(b->value[i])) {
-      bd_pdf_text_at(d, f.x0 + 3.0, yc - 0.35 * AXIS_FONT, BD_FONT_OBLIQUE, AXIS_FONT,
-                     BD_ALIGN_LEFT, 0.0, bd_pdf_num(d, b->value[i], b->decimals, b->label[i]));
+      bd_pdf_text_at(d, f.x0 + 3.0, yc - 0.35 * AXIS_FONT, BD_FONT_OBLIQUE, AXIS_FONT, BD_ALIGN_LEFT,
+                     0.0, bd_pdf_num(d, b->value[i], b->decimals, b->label[i]));
       continue;
     }
     double xa = fx(&f, b->base), xb = fx(&f, b->value[i]);
@@ -358,8 +369,8 @@ bd_status bd_plot_bars(bd_pdf *d, const bd_bars *b) {
     bd_pdf_stroke_color(d, BD_COLOR_BLACK, 0.4, 0);
     bd_pdf_rect(d, xa < xb ? xa : xb, yc - 0.32 * BAR_ROW, fabs(xb - xa), 0.64 * BAR_ROW, 1, 1);
     bd_pdf_fill_color(d, BD_COLOR_BLACK);
-    bd_pdf_text_at(d, xb + 3.0, yc - 0.35 * AXIS_FONT, BD_FONT_SANS, AXIS_FONT, BD_ALIGN_LEFT,
-                   0.0, bd_pdf_num(d, b->value[i], b->decimals, b->label[i]));
+    bd_pdf_text_at(d, xb + 3.0, yc - 0.35 * AXIS_FONT, BD_FONT_SANS, AXIS_FONT, BD_ALIGN_LEFT, 0.0,
+                   bd_pdf_num(d, b->value[i], b->decimals, b->label[i]));
   }
   for (size_t i = 0; i < b->n_ref && i < 4; i++) {
     if (!isfinite(b->ref[i])) continue;

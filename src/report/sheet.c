@@ -30,10 +30,10 @@
 #define BD_VERSION "0"
 #endif
 
-#define TXT 512
-#define PLOT_H 200.0     /* standard plot height [pt] */
-#define BAND_POINTS 97   /* EN band curve, L = 4..100 m in 1 m steps */
-#define RES_MODES_SHOWN 3 /* resonance rows of higher modes only when flagged */
+#define TXT             512
+#define PLOT_H          200.0 /* standard plot height [pt] */
+#define BAND_POINTS     97    /* EN band curve, L = 4..100 m in 1 m steps */
+#define RES_MODES_SHOWN 3     /* resonance rows of higher modes only when flagged */
 
 typedef struct {
   bd_pdf *d;
@@ -41,7 +41,7 @@ typedef struct {
   const bd_design_result *r;
   const bd_report_simulation *sim;
   const bd_template *t;
-  const bd_rules *rules;   /* may be NULL */
+  const bd_rules *rules; /* may be NULL */
   const char *rules_dir;
   bd_error *err;
 } sheet;
@@ -60,8 +60,8 @@ static const char *sig(sheet *s, double v, int digits, const char *what) {
   return bd_pdf_sig(s->d, v, digits, what);
 }
 /* Value in display units with significant digits ("1.942×10⁹ N m²"). */
-static const char *qsig(sheet *s, double v, bd_pdf_quantity q, int digits, const char *what,
-                        char *buf, size_t size) {
+static const char *qsig(sheet *s, double v, bd_pdf_quantity q, int digits, const char *what, char *buf,
+                        size_t size) {
   snprintf(buf, size, "%s %s", sig(s, v * bd_pdf_unit_factor(s->d, q), digits, what),
            bd_pdf_unit(s->d, q));
   return buf;
@@ -71,8 +71,11 @@ static int us(const sheet *s) { return bd_pdf_us_units(s->d); }
 static int ldec(const sheet *s) { return us(s) ? 2 : 3; }
 
 static void kv_begin(sheet *s) {
-  bd_pdf_table t = {4, {3.0, 0.9, 3.3, 2.8}, {BD_ALIGN_LEFT, BD_ALIGN_LEFT, BD_ALIGN_LEFT, BD_ALIGN_LEFT},
-                    {"Quantity", "Symbol", "Value", "Note"}, 0.0};
+  bd_pdf_table t = {4,
+                    {3.0, 0.9, 3.3, 2.8},
+                    {BD_ALIGN_LEFT, BD_ALIGN_LEFT, BD_ALIGN_LEFT, BD_ALIGN_LEFT},
+                    {"Quantity", "Symbol", "Value", "Note"},
+                    0.0};
   bd_pdf_table_begin(s->d, &t);
 }
 static void kv(sheet *s, const char *label, const char *sym, const char *value, const char *note) {
@@ -86,12 +89,18 @@ static const char *support_name(bd_support_kind k) {
 
 static const char *vmodel_name(bd_vehicle_model m) {
   switch (m) {
-    case BD_VMODEL_FORCES: return "constant axle forces (no interaction)";
-    case BD_VMODEL_SPRUNG_MASS: return "single sprung mass";
-    case BD_VMODEL_QUARTER_CAR: return "quarter car";
-    case BD_VMODEL_TWO_AXLE: return "two-axle body with pitch";
-    case BD_VMODEL_LIBRARY: return "library vehicle";
-    case BD_VMODEL_GENERAL: return "general planar vehicle";
+    case BD_VMODEL_FORCES:
+      return "constant axle forces (no interaction)";
+    case BD_VMODEL_SPRUNG_MASS:
+      return "single sprung mass";
+    case BD_VMODEL_QUARTER_CAR:
+      return "quarter car";
+    case BD_VMODEL_TWO_AXLE:
+      return "two-axle body with pitch";
+    case BD_VMODEL_LIBRARY:
+      return "library vehicle";
+    case BD_VMODEL_GENERAL:
+      return "general planar vehicle";
   }
   return "?";
 }
@@ -122,7 +131,8 @@ static void blk_geometry(sheet *s) {
   char spans[TXT] = "", sup[TXT] = "";
   for (size_t i = 0; i < b->n_spans; i++) {
     size_t n = strlen(spans);
-    snprintf(spans + n, sizeof spans - n, "%s%s", i ? " + " : "", qty(s, b->span[i], BD_Q_LENGTH, ldec(s), "span"));
+    snprintf(spans + n, sizeof spans - n, "%s%s", i ? " + " : "",
+             qty(s, b->span[i], BD_Q_LENGTH, ldec(s), "span"));
   }
   for (size_t i = 0; i <= b->n_spans; i++) {
     size_t n = strlen(sup);
@@ -146,10 +156,14 @@ static void blk_geometry(sheet *s) {
 
 static const char *section_kind(bd_section_kind k) {
   switch (k) {
-    case BD_SECTION_DIRECT: return "EI and mass per length given";
-    case BD_SECTION_SLAB: return "solid rectangular slab";
-    case BD_SECTION_COMPOSITE: return "steel girders with concrete deck (composite)";
-    case BD_SECTION_PROPERTIES: return "section properties given";
+    case BD_SECTION_DIRECT:
+      return "EI and mass per length given";
+    case BD_SECTION_SLAB:
+      return "solid rectangular slab";
+    case BD_SECTION_COMPOSITE:
+      return "steel girders with concrete deck (composite)";
+    case BD_SECTION_PROPERTIES:
+      return "section properties given";
   }
   return "?";
 }
@@ -158,14 +172,18 @@ static void blk_section(sheet *s) {
   char h[96], b1[64];
   for (size_t i = 0; i < s->md->n_sections; i++) {
     const bd_section *x = &s->md->section[i];
-    if (s->md->n_sections > 1) snprintf(h, sizeof h, "Section and materials: span %zu", i + 1);
-    else snprintf(h, sizeof h, "Section and materials (all spans)");
+    if (s->md->n_sections > 1)
+      snprintf(h, sizeof h, "Section and materials: span %zu", i + 1);
+    else
+      snprintf(h, sizeof h, "Section and materials (all spans)");
     bd_pdf_heading(s->d, 2, h);
     kv_begin(s);
     kv(s, "Section given as", "", section_kind(x->kind), "");
-    if (x->kind == BD_SECTION_SLAB || x->kind == BD_SECTION_PROPERTIES || x->kind == BD_SECTION_COMPOSITE) {
+    if (x->kind == BD_SECTION_SLAB || x->kind == BD_SECTION_PROPERTIES ||
+        x->kind == BD_SECTION_COMPOSITE) {
       kv(s, x->kind == BD_SECTION_COMPOSITE ? "Concrete modulus" : "Young's modulus",
-         x->kind == BD_SECTION_COMPOSITE ? "E_c" : "E", qty(s, x->E, BD_Q_MODULUS, us(s) ? 0 : 2, "E"), "");
+         x->kind == BD_SECTION_COMPOSITE ? "E_c" : "E", qty(s, x->E, BD_Q_MODULUS, us(s) ? 0 : 2, "E"),
+         "");
       kv(s, x->kind == BD_SECTION_COMPOSITE ? "Concrete density" : "Density", "ρ",
          qty(s, x->density, BD_Q_DENSITY, us(s) ? 1 : 0, "density"), "");
     }
@@ -182,19 +200,23 @@ static void blk_section(sheet *s) {
       snprintf(n, sizeof n, "%zu", x->n_girders);
       kv(s, "Steel girders", "N", n, "");
       kv(s, "Steel modulus", "E_s", qty(s, x->E_steel, BD_Q_MODULUS, us(s) ? 0 : 2, "E_s"), "");
-      kv(s, "Steel density", "ρ_s", qty(s, x->steel_density, BD_Q_DENSITY, us(s) ? 1 : 0, "steel density"), "");
-      kv(s, "Girder area", "A_g", qsig(s, x->girder_area, BD_Q_AREA, 4, "A_g", b1, sizeof b1), "one girder");
-      kv(s, "Girder second moment", "I_g", qsig(s, x->girder_I, BD_Q_INERTIA, 4, "I_g", h, sizeof h), "own centroid");
+      kv(s, "Steel density", "ρ_s",
+         qty(s, x->steel_density, BD_Q_DENSITY, us(s) ? 1 : 0, "steel density"), "");
+      kv(s, "Girder area", "A_g", qsig(s, x->girder_area, BD_Q_AREA, 4, "A_g", b1, sizeof b1),
+         "one girder");
+      kv(s, "Girder second moment", "I_g", qsig(s, x->girder_I, BD_Q_INERTIA, 4, "I_g", h, sizeof h),
+         "own centroid");
       kv(s, "Girder depth", "d_g", qty(s, x->girder_depth, BD_Q_SMALL_LENGTH, us(s) ? 2 : 0, "d_g"), "");
       kv(s, "Haunch", "", qty(s, x->haunch, BD_Q_SMALL_LENGTH, us(s) ? 2 : 0, "haunch"), "");
     }
     if (x->kind == BD_SECTION_DIRECT) {
       kv(s, "Flexural rigidity", "EI", qsig(s, x->EI, BD_Q_EI, 4, "EI", b1, sizeof b1), "given");
-      kv(s, "Mass per length", "m", qty(s, x->mass_per_length, BD_Q_MASS_LENGTH, 1, "m"), "given, total");
+      kv(s, "Mass per length", "m", qty(s, x->mass_per_length, BD_Q_MASS_LENGTH, 1, "m"),
+         "given, total");
     }
     if (x->superimposed_dead_load > 0.0)
-      kv(s, "Superimposed dead load", "m_sdl", qty(s, x->superimposed_dead_load, BD_Q_MASS_LENGTH, 1, "sdl"),
-         "surfacing, barriers");
+      kv(s, "Superimposed dead load", "m_sdl",
+         qty(s, x->superimposed_dead_load, BD_Q_MASS_LENGTH, 1, "sdl"), "surfacing, barriers");
     bd_pdf_table_end(s->d);
   }
 }
@@ -209,8 +231,10 @@ static void vehicle_rows(sheet *s, const bd_vehicle_entry *e, size_t k) {
     char loads[TXT] = "", offs[TXT] = "";
     for (size_t a = 0; a < f->n_axles; a++) {
       size_t n1 = strlen(loads), n2 = strlen(offs);
-      snprintf(loads + n1, sizeof loads - n1, "%s%s", a ? ", " : "", num(s, f->load[a] * bd_pdf_unit_factor(s->d, BD_Q_FORCE), 1, "axle load"));
-      snprintf(offs + n2, sizeof offs - n2, "%s%s", a ? ", " : "", num(s, f->offset[a] * bd_pdf_unit_factor(s->d, BD_Q_LENGTH), 2, "offset"));
+      snprintf(loads + n1, sizeof loads - n1, "%s%s", a ? ", " : "",
+               num(s, f->load[a] * bd_pdf_unit_factor(s->d, BD_Q_FORCE), 1, "axle load"));
+      snprintf(offs + n2, sizeof offs - n2, "%s%s", a ? ", " : "",
+               num(s, f->offset[a] * bd_pdf_unit_factor(s->d, BD_Q_LENGTH), 2, "offset"));
       W += f->load[a];
     }
     snprintf(b, sizeof b, "%s %s", loads, bd_pdf_unit(s->d, BD_Q_FORCE));
@@ -226,7 +250,8 @@ static void vehicle_rows(sheet *s, const bd_vehicle_entry *e, size_t k) {
       double kt = 0.0;
       for (size_t a = 0; a < v->n_axles; a++) kt += v->suspension[a].stiffness;
       double fv = sqrt(kt / v->body[0].mass) / (2.0 * 3.14159265358979323846);
-      kv(s, "Body bounce frequency", "f_v", qty(s, fv, BD_Q_FREQUENCY, 3, "f_v"), "√(Σk_s / m_body) / 2π");
+      kv(s, "Body bounce frequency", "f_v", qty(s, fv, BD_Q_FREQUENCY, 3, "f_v"),
+         "√(Σk_s / m_body) / 2π");
     }
   }
   if (e->initial_bounce != 0.0)
@@ -235,7 +260,8 @@ static void vehicle_rows(sheet *s, const bd_vehicle_entry *e, size_t k) {
   if (e->has_speed) kv(s, "Own speed", "v", qty(s, e->speed, BD_Q_SPEED, 1, "speed"), "");
   if (e->direction < 0) kv(s, "Direction", "", "right to left", "");
   if (e->braking)
-    kv(s, "Braking from", "x_b", qty(s, e->brake_x, BD_Q_LENGTH, 2, "brake_x"), num(s, e->brake_ratio, 2, "brake ratio"));
+    kv(s, "Braking from", "x_b", qty(s, e->brake_x, BD_Q_LENGTH, 2, "brake_x"),
+       num(s, e->brake_ratio, 2, "brake ratio"));
 }
 
 static void blk_vehicle(sheet *s) {
@@ -255,8 +281,10 @@ static void blk_vehicle(sheet *s) {
     kv(s, "Single axle load", "P", qty(s, m->axle_load, BD_Q_FORCE, 1, "axle load"), "rules loading");
     kv(s, "Axle mass", "M", qty(s, m->axle_mass, BD_Q_MASS, 2, "axle mass"), "");
     kv(s, "Axle bounce frequency", "N", qty(s, m->vehicle_frequency, BD_Q_FREQUENCY, 3, "N"), "");
-    kv(s, "Pulsating fraction", "A_v", num(s, m->pulsating_fraction, 3, "A_v"), "pulsating force / spring load");
-    kv(s, "Wheel radius (plank hub path)", "R", qty(s, m->wheel_radius, BD_Q_LENGTH, 3, "wheel radius"), "");
+    kv(s, "Pulsating fraction", "A_v", num(s, m->pulsating_fraction, 3, "A_v"),
+       "pulsating force / spring load");
+    kv(s, "Wheel radius (plank hub path)", "R", qty(s, m->wheel_radius, BD_Q_LENGTH, 3, "wheel radius"),
+       "");
     bd_pdf_table_end(s->d);
   }
 }
@@ -280,17 +308,23 @@ static void blk_speeds(sheet *s) {
   }
   size_t l = strlen(list);
   snprintf(list + l, sizeof list - l, " %s", bd_pdf_unit(s->d, BD_Q_SPEED));
-  kv(s, "Design speeds (steps 2-3)", "v_d", list, s->md->design.n_speeds ? "given" : "taken from the speeds");
+  kv(s, "Design speeds (steps 2-3)", "v_d", list,
+     s->md->design.n_speeds ? "given" : "taken from the speeds");
   bd_pdf_table_end(s->d);
 }
 
 static const char *feature_name(bd_road_feature_kind t) {
   switch (t) {
-    case BD_ROAD_BUMP: return "half-sine bump";
-    case BD_ROAD_RAMP: return "ramp";
-    case BD_ROAD_PLANK: return "plank";
-    case BD_ROAD_GAP: return "expansion-joint gap";
-    default: return "feature";
+    case BD_ROAD_BUMP:
+      return "half-sine bump";
+    case BD_ROAD_RAMP:
+      return "ramp";
+    case BD_ROAD_PLANK:
+      return "plank";
+    case BD_ROAD_GAP:
+      return "expansion-joint gap";
+    default:
+      return "feature";
   }
 }
 
@@ -302,9 +336,12 @@ static void blk_road(sheet *s) {
     kv(s, "Road profile", "", "smooth (not given)", "the simulated DAF is for a smooth deck");
   } else {
     char c[32], n[32], sd[32];
-    if (r->params.iso_class) snprintf(c, sizeof c, "ISO 8608 class %c", r->params.iso_class);
-    else if (r->params.gd_n0 > 0.0) snprintf(c, sizeof c, "G_d(n0) = %s m³", sig(s, r->params.gd_n0, 3, "G_d"));
-    else snprintf(c, sizeof c, "none");
+    if (r->params.iso_class)
+      snprintf(c, sizeof c, "ISO 8608 class %c", r->params.iso_class);
+    else if (r->params.gd_n0 > 0.0)
+      snprintf(c, sizeof c, "G_d(n0) = %s m³", sig(s, r->params.gd_n0, 3, "G_d"));
+    else
+      snprintf(c, sizeof c, "none");
     kv(s, "Random profile", "", c, "");
     snprintf(n, sizeof n, "%zu", r->n_profiles ? r->n_profiles : 1);
     kv(s, "Profiles per speed", "n_p", n, "Monte Carlo");
@@ -313,8 +350,10 @@ static void blk_road(sheet *s) {
     for (size_t i = 0; i < r->n_features; i++) {
       const bd_road_feature *f = &r->feature[i];
       char b[TXT];
-      snprintf(b, sizeof b, "at %s, height %s, length %s", qty(s, f->position, BD_Q_LENGTH, 2, "feature"),
-               qty(s, f->height, BD_Q_SMALL_LENGTH, 1, "feature height"), qty(s, f->length, BD_Q_LENGTH, 3, "feature length"));
+      snprintf(b, sizeof b, "at %s, height %s, length %s",
+               qty(s, f->position, BD_Q_LENGTH, 2, "feature"),
+               qty(s, f->height, BD_Q_SMALL_LENGTH, 1, "feature height"),
+               qty(s, f->length, BD_Q_LENGTH, 3, "feature length"));
       kv(s, feature_name(f->kind), "", b, "");
     }
     if (r->measured_file[0]) kv(s, "Measured profile", "", file_base(r->measured_file), "");
@@ -329,7 +368,8 @@ static void blk_analysis(sheet *s) {
   char b[64];
   snprintf(b, sizeof b, "%zu", a->n_modes ? a->n_modes : (size_t)10);
   kv(s, "Modes kept", "", b, a->n_modes ? "" : "default");
-  kv(s, "Time step", "Δt", a->dt > 0.0 ? qty(s, a->dt, BD_Q_TIME, 4, "dt") : "rule (modes, vehicle, road)", "");
+  kv(s, "Time step", "Δt",
+     a->dt > 0.0 ? qty(s, a->dt, BD_Q_TIME, 4, "dt") : "rule (modes, vehicle, road)", "");
   kv(s, "Characteristic DAF", "", "mean + k σ", "");
   kv(s, "Multiplier", "k", num(s, a->characteristic_k, 2, "k"), "");
   kv(s, "Confidence of the mean", "", qty(s, a->confidence, BD_Q_PERCENT, 0, "confidence"), "Student t");
@@ -341,8 +381,10 @@ static void blk_analysis(sheet *s) {
 
 static void blk_section_properties(sheet *s) {
   char b[TXT], x1[64];
-  bd_pdf_text(s->d, "Working in SI units (the program's internal units); the input summary and the results are "
-                    "also given in the display units.");
+  bd_pdf_text(
+      s->d,
+      "Working in SI units (the program's internal units); the input summary and the results are "
+      "also given in the display units.");
   for (size_t i = 0; i < s->md->n_sections; i++) {
     const bd_section *x = &s->md->section[i];
     if (s->md->n_sections > 1) {
@@ -357,8 +399,8 @@ static void blk_section_properties(sheet *s) {
                  sig(s, x->width * x->depth, 4, "A"));
         bd_pdf_formula(s->d, b);
         bd_pdf_formula(s->d, "I  = b h³ / 12");
-        snprintf(b, sizeof b, "   = %s × %s³ / 12 = %s m⁴", num(s, x->width, 3, "b"), num(s, x->depth, 3, "h"),
-                 sig(s, x->I, 4, "I"));
+        snprintf(b, sizeof b, "   = %s × %s³ / 12 = %s m⁴", num(s, x->width, 3, "b"),
+                 num(s, x->depth, 3, "h"), sig(s, x->I, 4, "I"));
         bd_pdf_formula(s->d, b);
         break;
       case BD_SECTION_COMPOSITE:
@@ -367,40 +409,47 @@ static void blk_section_properties(sheet *s) {
                  num(s, x->modular_ratio, 3, "n"));
         bd_pdf_formula(s->d, b);
         bd_pdf_formula(s->d, "A_tr = N A_g + b h / n;  y_na = (N A_g d_g/2 + (b h/n) y_c) / A_tr");
-        snprintf(b, sizeof b, "   y_na = %s m above the girder bottom", num(s, x->neutral_axis, 4, "y_na"));
+        snprintf(b, sizeof b, "   y_na = %s m above the girder bottom",
+                 num(s, x->neutral_axis, 4, "y_na"));
         bd_pdf_formula(s->d, b);
-        bd_pdf_formula(s->d, "I_tr = N (I_g + A_g (y_na - d_g/2)²) + (b/n) h³/12 + (b h/n)(y_c - y_na)²");
+        bd_pdf_formula(s->d,
+                       "I_tr = N (I_g + A_g (y_na - d_g/2)²) + (b/n) h³/12 + (b h/n)(y_c - y_na)²");
         snprintf(b, sizeof b, "     = %s m⁴ (transformed to steel)", sig(s, x->I, 4, "I_tr"));
         bd_pdf_formula(s->d, b);
         break;
-      default: break;
+      default:
+        break;
     }
     double EI_mod = x->kind == BD_SECTION_COMPOSITE ? x->E_steel : x->E;
     if (x->kind != BD_SECTION_DIRECT) {
       bd_pdf_formula(s->d, x->kind == BD_SECTION_COMPOSITE ? "EI = E_s I_tr" : "EI = E I");
-      snprintf(b, sizeof b, "   = %s × %s = %s N m²", sig(s, EI_mod, 4, "E"), sig(s, x->I, 4, "I"), sig(s, x->EI, 4, "EI"));
+      snprintf(b, sizeof b, "   = %s × %s = %s N m²", sig(s, EI_mod, 4, "E"), sig(s, x->I, 4, "I"),
+               sig(s, x->EI, 4, "EI"));
       bd_pdf_formula(s->d, b);
       double A = x->kind == BD_SECTION_SLAB ? x->width * x->depth : x->area;
       if (x->kind == BD_SECTION_COMPOSITE) {
         bd_pdf_formula(s->d, "m  = ρ_c b h + ρ_s N A_g + m_sdl");
-        snprintf(b, sizeof b, "   = %s × %s × %s + %s × %zu × %s + %s = %s kg/m", num(s, x->density, 0, "rho"),
-                 num(s, x->width, 3, "b"), num(s, x->depth, 3, "h"), num(s, x->steel_density, 0, "rho_s"), x->n_girders,
-                 sig(s, x->girder_area, 4, "A_g"), num(s, x->superimposed_dead_load, 1, "sdl"),
-                 num(s, x->mass_per_length, 1, "m"));
+        snprintf(b, sizeof b, "   = %s × %s × %s + %s × %zu × %s + %s = %s kg/m",
+                 num(s, x->density, 0, "rho"), num(s, x->width, 3, "b"), num(s, x->depth, 3, "h"),
+                 num(s, x->steel_density, 0, "rho_s"), x->n_girders, sig(s, x->girder_area, 4, "A_g"),
+                 num(s, x->superimposed_dead_load, 1, "sdl"), num(s, x->mass_per_length, 1, "m"));
       } else {
         bd_pdf_formula(s->d, "m  = ρ A + m_sdl");
-        snprintf(b, sizeof b, "   = %s × %s + %s = %s kg/m", num(s, x->density, 0, "rho"), sig(s, A, 4, "A"),
-                 num(s, x->superimposed_dead_load, 1, "sdl"), num(s, x->mass_per_length, 1, "m"));
+        snprintf(b, sizeof b, "   = %s × %s + %s = %s kg/m", num(s, x->density, 0, "rho"),
+                 sig(s, A, 4, "A"), num(s, x->superimposed_dead_load, 1, "sdl"),
+                 num(s, x->mass_per_length, 1, "m"));
       }
       bd_pdf_formula(s->d, b);
     } else {
       snprintf(b, sizeof b, "EI = %s N m² (given)", sig(s, x->EI, 4, "EI"));
       bd_pdf_formula(s->d, b);
-      snprintf(b, sizeof b, "m  = %s kg/m (given, superimposed dead load included)", num(s, x->mass_per_length, 1, "m"));
+      snprintf(b, sizeof b, "m  = %s kg/m (given, superimposed dead load included)",
+               num(s, x->mass_per_length, 1, "m"));
       bd_pdf_formula(s->d, b);
     }
     if (us(s)) {
-      snprintf(b, sizeof b, "In US units: EI = %s, m = %s", qsig(s, x->EI, BD_Q_EI, 4, "EI", x1, sizeof x1),
+      snprintf(b, sizeof b, "In US units: EI = %s, m = %s",
+               qsig(s, x->EI, BD_Q_EI, 4, "EI", x1, sizeof x1),
                qty(s, x->mass_per_length, BD_Q_MASS_LENGTH, 1, "m"));
       bd_pdf_formula(s->d, b);
     }
@@ -418,38 +467,46 @@ static void blk_frequency(sheet *s) {
   if (closed_form_applies(s)) {
     bd_pdf_text(s->d, "Simply supported uniform Euler-Bernoulli beam (DOMAIN.md section 2):");
     bd_pdf_formula(s->d, "f_i = (i² π / (2 L²)) √(EI / m)");
-    snprintf(b, sizeof b, "f_1 = (1² × π / (2 × %s²)) × √(%s / %s)", num(s, f->ref_L, 3, "L"), sig(s, f->ref_EI, 4, "EI"),
-             num(s, f->ref_m, 1, "m"));
+    snprintf(b, sizeof b, "f_1 = (1² × π / (2 × %s²)) × √(%s / %s)", num(s, f->ref_L, 3, "L"),
+             sig(s, f->ref_EI, 4, "EI"), num(s, f->ref_m, 1, "m"));
     bd_pdf_formula(s->d, b);
   } else {
     snprintf(b, sizeof b,
              "Supports, spans or sections rule out the closed form: finite-element beam (Hermite cubic "
-             "elements, consistent mass, %zu elements per span), generalized symmetric eigenproblem K φ = ω² M φ.",
+             "elements, consistent mass, %zu elements per span), generalized symmetric eigenproblem K φ "
+             "= ω² M φ.",
              s->md->analysis.elements_per_span ? s->md->analysis.elements_per_span : (size_t)40);
     bd_pdf_text(s->d, b);
-    bd_pdf_text(s->d, "For comparison, the reference span as a simple span with the section at its midspan:");
+    bd_pdf_text(s->d,
+                "For comparison, the reference span as a simple span with the section at its midspan:");
     bd_pdf_formula(s->d, "f_ss = (π / (2 L²)) √(EI / m)");
-    snprintf(b, sizeof b, "     = (π / (2 × %s²)) × √(%s / %s) = %s Hz", num(s, f->ref_L, 3, "L"), sig(s, f->ref_EI, 4, "EI"),
-             num(s, f->ref_m, 1, "m"), num(s, f->f1_formula, 3, "f1 formula"));
+    snprintf(b, sizeof b, "     = (π / (2 × %s²)) × √(%s / %s) = %s Hz", num(s, f->ref_L, 3, "L"),
+             sig(s, f->ref_EI, 4, "EI"), num(s, f->ref_m, 1, "m"),
+             num(s, f->f1_formula, 3, "f1 formula"));
     bd_pdf_formula(s->d, b);
   }
   snprintf(b, sizeof b, "f_1 = %s Hz", num(s, f->f1, 3, "f1"));
   bd_pdf_paragraph(s->d, BD_FONT_BOLD, 14.0, b);
   snprintf(b, sizeof b, "Reference span: span %zu, L = %s; its mass m L = %s.", f->ref_span + 1,
-           qty(s, f->ref_L, BD_Q_LENGTH, ldec(s), "L"), qty(s, f->ref_mass, BD_Q_MASS, 1, "bridge mass"));
+           qty(s, f->ref_L, BD_Q_LENGTH, ldec(s), "L"),
+           qty(s, f->ref_mass, BD_Q_MASS, 1, "bridge mass"));
   bd_pdf_space(s->d, 3.0);
   bd_pdf_text(s->d, b);
 }
 
 static void blk_modes_table(sheet *s) {
   const bd_design_frequency *f = &s->r->frequency;
-  bd_pdf_table t = {3, {1, 2, 4}, {BD_ALIGN_CENTER, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT},
-                    {"Mode i", "f_i [Hz]", "f_i / f_1"}, 0.0};
+  bd_pdf_table t = {3,
+                    {1, 2, 4},
+                    {BD_ALIGN_CENTER, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT},
+                    {"Mode i", "f_i [Hz]", "f_i / f_1"},
+                    0.0};
   bd_pdf_table_begin(s->d, &t);
   char i_s[16];
   for (size_t i = 0; i < f->n_modes && i < BD_DESIGN_MAX_MODES; i++) {
     snprintf(i_s, sizeof i_s, "%zu", i + 1);
-    const char *c[3] = {i_s, num(s, f->frequency[i], 3, "f_i"), num(s, f->frequency[i] / f->f1, 3, "ratio")};
+    const char *c[3] = {i_s, num(s, f->frequency[i], 3, "f_i"),
+                        num(s, f->frequency[i] / f->f1, 3, "ratio")};
     bd_pdf_table_row(s->d, c, BD_ROW_NORMAL);
   }
   bd_pdf_table_end(s->d);
@@ -461,12 +518,16 @@ static void blk_loaded_frequency(sheet *s) {
   char b[TXT];
   bd_pdf_heading(s->d, 2, "Frequency with the design vehicle on the bridge (Rayleigh)");
   snprintf(b, sizeof b,
-           "Axles at the position of the largest static midspan moment of the reference span (front axle at %s); "
+           "Axles at the position of the largest static midspan moment of the reference span (front "
+           "axle at %s); "
            "axle masses M_j = P_j / g, mass-normalised first mode φ_1.",
            qty(s, f->front_position, BD_Q_LENGTH, 2, "front position"));
   bd_pdf_text(s->d, b);
-  bd_pdf_table t = {4, {1, 2, 2, 2}, {BD_ALIGN_CENTER, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT},
-                    {"Axle j", "x_j [m]", "M_j [kg]", "M_j φ_1(x_j)² [-]"}, 0.0};
+  bd_pdf_table t = {4,
+                    {1, 2, 2, 2},
+                    {BD_ALIGN_CENTER, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT},
+                    {"Axle j", "x_j [m]", "M_j [kg]", "M_j φ_1(x_j)² [-]"},
+                    0.0};
   bd_pdf_table_begin(s->d, &t);
   for (size_t j = 0; j < f->n_axles_on && j < BD_MAX_AXLES; j++) {
     char js[16];
@@ -477,8 +538,8 @@ static void blk_loaded_frequency(sheet *s) {
   }
   bd_pdf_table_end(s->d);
   bd_pdf_formula(s->d, "f_loaded = f_1 / √(1 + Σ M_j φ_1(x_j)²)");
-  snprintf(b, sizeof b, "         = %s / √(1 + %s) = %s Hz", num(s, f->f1, 3, "f1"), num(s, f->added, 5, "sum"),
-           num(s, f->f_loaded, 3, "f_loaded"));
+  snprintf(b, sizeof b, "         = %s / √(1 + %s) = %s Hz", num(s, f->f1, 3, "f1"),
+           num(s, f->added, 5, "sum"), num(s, f->f_loaded, 3, "f_loaded"));
   bd_pdf_formula(s->d, b);
   bd_pdf_space(s->d, 4.0);
 }
@@ -487,13 +548,16 @@ static void blk_freq_crosscheck(sheet *s) {
   const bd_freqcheck *c = &s->r->frequency.check;
   char b[TXT];
   bd_pdf_heading(s->d, 2, "Empirical cross-checks of f_1");
-  bd_pdf_table t = {5, {2.8, 3.6, 1.4, 1.0, 1.8},
+  bd_pdf_table t = {5,
+                    {2.8, 3.6, 1.4, 1.0, 1.8},
                     {BD_ALIGN_LEFT, BD_ALIGN_LEFT, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_LEFT},
-                    {"Estimate", "Formula", "Value [Hz]", "f_1 [Hz]", "Result"}, 0.0};
+                    {"Estimate", "Formula", "Value [Hz]", "f_1 [Hz]", "Result"},
+                    0.0};
   bd_pdf_table_begin(s->d, &t);
   if (c->has_band) {
     if (c->band_in_range) {
-      snprintf(b, sizeof b, "%s – %s", num(s, c->band_lower, 3, "band lower"), num(s, c->band_upper, 3, "band upper"));
+      snprintf(b, sizeof b, "%s – %s", num(s, c->band_lower, 3, "band lower"),
+               num(s, c->band_upper, 3, "band upper"));
       const bd_provision *pv = s->rules ? bd_rules_find(s->rules, "en1991-2.freq-limits") : NULL;
       const char *r[5] = {"EN 1991-2 6.4.4 Fig. 6.10 band (rule en1991-2.freq-limits)",
                           pv ? pv->note : "see rules/codes/en1991-2.json", b, num(s, c->f1, 3, "f1"),
@@ -507,20 +571,23 @@ static void blk_freq_crosscheck(sheet *s) {
   }
   if (c->has_deflection) {
     snprintf(b, sizeof b, "17.75 / √δ_0, δ_0 = %s mm", num(s, 1000.0 * c->delta0, 2, "delta0"));
-    const char *r[5] = {"EN 1991-2 eq. (6.3) (rule en1991-2.n0-deflection)", b, num(s, c->n0_deflection, 3, "n0"),
-                        num(s, c->f1, 3, "f1"), "dead-load deflection estimate"};
+    const char *r[5] = {"EN 1991-2 eq. (6.3) (rule en1991-2.n0-deflection)", b,
+                        num(s, c->n0_deflection, 3, "n0"), num(s, c->f1, 3, "f1"),
+                        "dead-load deflection estimate"};
     bd_pdf_table_row(s->d, r, BD_ROW_NORMAL);
   }
   if (c->has_f2) {
     snprintf(b, sizeof b, "K²/(2π L²) √(EI/m), K = %s (%s)", num(s, c->K, 3, "K"), c->f2_support);
-    const char *r[5] = {"EN 1991-1-4 F.2 (rule en1991-1-4.f2)", b, num(s, c->n1_f2, 3, "n1"), num(s, c->f1, 3, "f1"),
-                        "same beam theory"};
+    const char *r[5] = {"EN 1991-1-4 F.2 (rule en1991-1-4.f2)", b, num(s, c->n1_f2, 3, "n1"),
+                        num(s, c->f1, 3, "f1"), "same beam theory"};
     bd_pdf_table_row(s->d, r, BD_ROW_NORMAL);
   }
   bd_pdf_table_end(s->d);
   if (s->md->bridge.n_spans > 1)
-    bd_pdf_text(s->d, "The EN band is stated for simple spans; for this continuous bridge it is evaluated at the "
-                      "longest span and is an approximation.");
+    bd_pdf_text(
+        s->d,
+        "The EN band is stated for simple spans; for this continuous bridge it is evaluated at the "
+        "longest span and is an approximation.");
 }
 
 static const bd_function *band_function(const sheet *s, const char *name) {
@@ -546,7 +613,9 @@ static void blk_freq_plot(sheet *s) {
   snprintf(xl, sizeof xl, "span L [%s]", bd_pdf_unit(s->d, BD_Q_LENGTH));
   bd_plot p;
   bd_plot_init(&p, "First bending frequency vs span", xl, "f [Hz]");
-  if (fl && fu) bd_plot_add(&p, BD_PLOT_BAND, L, lo, hi, BAND_POINTS, BD_COLOR_LIGHT_BLUE, "EN 1991-2 Fig. 6.10 band");
+  if (fl && fu)
+    bd_plot_add(&p, BD_PLOT_BAND, L, lo, hi, BAND_POINTS, BD_COLOR_LIGHT_BLUE,
+                "EN 1991-2 Fig. 6.10 band");
   if (fl) bd_plot_add(&p, BD_PLOT_LINE, L, lo, NULL, BAND_POINTS, BD_COLOR_BLUE, NULL)->width = 0.6;
   if (fu) bd_plot_add(&p, BD_PLOT_LINE, L, hi, NULL, BAND_POINTS, BD_COLOR_BLUE, NULL)->width = 0.6;
   bd_plot_series *o = bd_plot_add(&p, BD_PLOT_LINE, L, own, NULL, BAND_POINTS, BD_COLOR_GREY,
@@ -554,11 +623,13 @@ static void blk_freq_plot(sheet *s) {
   if (o) o->dash = 1;
   double dx[1] = {Lr * fL}, dy[1] = {f->check.n0_deflection};
   if (f->check.has_deflection) {
-    bd_plot_series *q = bd_plot_add(&p, BD_PLOT_POINTS, dx, dy, NULL, 1, BD_COLOR_GREEN, "n_0 = 17.75/√δ_0 (EN 1991-2 eq. 6.3)");
+    bd_plot_series *q = bd_plot_add(&p, BD_PLOT_POINTS, dx, dy, NULL, 1, BD_COLOR_GREEN,
+                                    "n_0 = 17.75/√δ_0 (EN 1991-2 eq. 6.3)");
     if (q) q->marker = 2;
   }
   double bx[1] = {Lr * fL}, by[1] = {f->f1}; /* drawn last: on top of a coinciding estimate */
-  bd_plot_series *pt = bd_plot_add(&p, BD_PLOT_POINTS, bx, by, NULL, 1, BD_COLOR_RED, "this bridge, f_1");
+  bd_plot_series *pt =
+      bd_plot_add(&p, BD_PLOT_POINTS, bx, by, NULL, 1, BD_COLOR_RED, "this bridge, f_1");
   if (pt) pt->marker = 1;
   double t0, ts;
   size_t nt;
@@ -581,17 +652,25 @@ static const char *const effect_label[BD_M1959_N_EFFECTS] = {
 
 static void blk_effects(sheet *s) {
   const bd_design_method *m = &s->r->method;
-  bd_pdf_text(s->d, "Single-axle effects in percent of that axle's static centreline deflection, the largest over "
-                    "the design speeds. Computed by the simulation core; the 1959 closed forms beside them for "
-                    "comparison; a value given in the input overrides both.");
-  bd_pdf_table t = {6, {4.2, 1.4, 1.4, 1.4, 1.4, 1.9},
-                    {BD_ALIGN_LEFT, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_LEFT},
-                    {"Effect", "computed [%]", "closed form [%]", "used [%]", "at speed", "source"}, 0.0};
+  bd_pdf_text(
+      s->d,
+      "Single-axle effects in percent of that axle's static centreline deflection, the largest over "
+      "the design speeds. Computed by the simulation core; the 1959 closed forms beside them for "
+      "comparison; a value given in the input overrides both.");
+  bd_pdf_table t = {
+      6,
+      {4.2, 1.4, 1.4, 1.4, 1.4, 1.9},
+      {BD_ALIGN_LEFT, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_LEFT},
+      {"Effect", "computed [%]", "closed form [%]", "used [%]", "at speed", "source"},
+      0.0};
   bd_pdf_table_begin(s->d, &t);
   for (size_t e = 0; e < BD_M1959_N_EFFECTS; e++) {
     size_t k = m->computed_speed[e] < m->n_speeds ? m->computed_speed[e] : 0;
-    const char *closed = e == BD_M1959_OBSTRUCTION ? "none" : num(s, m->closed_max.pct[e], 2, effect_label[e]);
-    const char *c[6] = {effect_label[e], num(s, m->computed.pct[e], 2, effect_label[e]), closed,
+    const char *closed =
+        e == BD_M1959_OBSTRUCTION ? "none" : num(s, m->closed_max.pct[e], 2, effect_label[e]);
+    const char *c[6] = {effect_label[e],
+                        num(s, m->computed.pct[e], 2, effect_label[e]),
+                        closed,
                         num(s, m->used.pct[e], 2, effect_label[e]),
                         m->n_speeds ? qty(s, m->at[k].speed, BD_Q_SPEED, 1, "speed") : "",
                         m->overridden[e] ? "input override" : "simulation"};
@@ -600,7 +679,9 @@ static void blk_effects(sheet *s) {
   bd_pdf_table_end(s->d);
   bd_pdf_formula(s->d, "E1 = 100 [1 / (1 - (n/n_0)²) - 1],  n = v / (2L)");
   bd_pdf_formula(s->d, "E2 = 100 (n/n_0) exp(-2π n_b / (4n)),  n_b = ζ n_0");
-  bd_pdf_formula(s->d, "E3 = 100 A_v (A_1 + A_2)/2,  A_i = 1/√((1 - (f_i/n_0)²)² + (2 n_b f_i/n_0²)²),  f_1,2 = N ∓ n");
+  bd_pdf_formula(
+      s->d,
+      "E3 = 100 A_v (A_1 + A_2)/2,  A_i = 1/√((1 - (f_i/n_0)²)² + (2 n_b f_i/n_0²)²),  f_1,2 = N ∓ n");
   bd_pdf_formula(s->d, "E1 + E2 (simulated) = 100 (DAF_w - 1) of one moving axle force");
   bd_pdf_space(s->d, 4.0);
 }
@@ -609,24 +690,33 @@ static void blk_effects_by_speed(sheet *s) {
   const bd_design_method *m = &s->r->method;
   char h[32];
   snprintf(h, sizeof h, "v [%s]", bd_pdf_unit(s->d, BD_Q_SPEED));
-  bd_pdf_table t = {9, {1.2, 1.1, 1.3, 1.1, 1.1, 1.1, 1.1, 1.9, 1.3},
-                    {BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT,
-                     BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT},
-                    {h, "n [Hz]", "DAF rolling", "E1 [%]", "E2 [%]", "E3 [%]", "E4 [%]", "closed E1/E2/E3 [%]",
-                     "plank losses"}, 0.0};
+  bd_pdf_table t = {9,
+                    {1.2, 1.1, 1.3, 1.1, 1.1, 1.1, 1.1, 1.9, 1.3},
+                    {BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT,
+                     BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT},
+                    {h, "n [Hz]", "DAF rolling", "E1 [%]", "E2 [%]", "E3 [%]", "E4 [%]",
+                     "closed E1/E2/E3 [%]", "plank losses"},
+                    0.0};
   bd_pdf_heading(s->d, 2, "Effects at each design speed");
   bd_pdf_table_begin(s->d, &t);
   for (size_t k = 0; k < m->n_speeds; k++) {
     const bd_design_effect_speed *a = &m->at[k];
     char cl[96], nl[32];
     if (a->e1_closed_ok)
-      snprintf(cl, sizeof cl, "%s / %s / %s", num(s, a->closed.pct[0], 2, "E1 closed"), num(s, a->closed.pct[1], 2, "E2 closed"),
-               num(s, a->closed.pct[2], 2, "E3 closed"));
-    else snprintf(cl, sizeof cl, "n ≥ n_0: n/a");
+      snprintf(cl, sizeof cl, "%s / %s / %s", num(s, a->closed.pct[0], 2, "E1 closed"),
+               num(s, a->closed.pct[1], 2, "E2 closed"), num(s, a->closed.pct[2], 2, "E3 closed"));
+    else
+      snprintf(cl, sizeof cl, "n ≥ n_0: n/a");
     snprintf(nl, sizeof nl, "%zu", a->plank_losses);
-    const char *c[9] = {num(s, a->speed * bd_pdf_unit_factor(s->d, BD_Q_SPEED), 1, "speed"), num(s, a->n, 3, "n"),
-                        num(s, a->daf_rolling, 4, "DAF rolling"), num(s, a->e1_pct, 2, "E1"), num(s, a->e2_pct, 2, "E2"),
-                        num(s, a->e3_pct, 2, "E3"), num(s, a->e4_pct, 2, "E4"), cl, nl};
+    const char *c[9] = {num(s, a->speed * bd_pdf_unit_factor(s->d, BD_Q_SPEED), 1, "speed"),
+                        num(s, a->n, 3, "n"),
+                        num(s, a->daf_rolling, 4, "DAF rolling"),
+                        num(s, a->e1_pct, 2, "E1"),
+                        num(s, a->e2_pct, 2, "E2"),
+                        num(s, a->e3_pct, 2, "E3"),
+                        num(s, a->e4_pct, 2, "E4"),
+                        cl,
+                        nl};
     bd_pdf_table_row(s->d, c, a->plank_losses ? BD_ROW_NEAR : BD_ROW_NORMAL);
   }
   bd_pdf_table_end(s->d);
@@ -639,12 +729,14 @@ static void blk_method_parameters(sheet *s) {
   bd_pdf_heading(s->d, 2, "Span ratio, probability of full load and absorption");
   if (r->r_computed) {
     bd_pdf_formula(s->d, "r(L) = M_axle / (n_lanes × max(M_truck, M_lane))");
-    snprintf(b, sizeof b, "     = %s / (%zu × max(%s, %s)) = %s", qty(s, r->ratio.axle_moment, BD_Q_MOMENT, 1, "M_axle"),
-             p->n_lanes, qty(s, r->ratio.truck_moment, BD_Q_MOMENT, 1, "M_truck"),
+    snprintf(b, sizeof b, "     = %s / (%zu × max(%s, %s)) = %s",
+             qty(s, r->ratio.axle_moment, BD_Q_MOMENT, 1, "M_axle"), p->n_lanes,
+             qty(s, r->ratio.truck_moment, BD_Q_MOMENT, 1, "M_truck"),
              qty(s, r->ratio.lane_moment, BD_Q_MOMENT, 1, "M_lane"), num(s, r->r, 4, "r"));
     bd_pdf_formula(s->d, b);
     snprintf(b, sizeof b, "Midspan moments by exact influence lines, span %s; %s loading governs.",
-             qty(s, r->span, BD_Q_LENGTH, ldec(s), "span"), r->ratio.lane_governs ? "lane" : "truck (H20-S16)");
+             qty(s, r->span, BD_Q_LENGTH, ldec(s), "span"),
+             r->ratio.lane_governs ? "lane" : "truck (H20-S16)");
     bd_pdf_text(s->d, b);
   } else {
     snprintf(b, sizeof b, "r = %s (given in the input)", num(s, r->r, 4, "r"));
@@ -653,27 +745,34 @@ static void blk_method_parameters(sheet *s) {
   if (r->p_full_computed) {
     const bd_method1959_traffic *tr = &r->traffic;
     snprintf(b, sizeof b,
-             "Traffic model (rule method-1959.traffic): %zu trucks per lane, N = %zu trucks, each heavy with probability "
+             "Traffic model (rule method-1959.traffic): %zu trucks per lane, N = %zu trucks, each heavy "
+             "with probability "
              "%s; k = %zu heavy trucks reach the design moment.",
-             tr->trucks_per_lane, tr->n_trucks, num(s, p->heavy_fraction, 3, "heavy fraction"), tr->k_heavy);
+             tr->trucks_per_lane, tr->n_trucks, num(s, p->heavy_fraction, 3, "heavy fraction"),
+             tr->k_heavy);
     bd_pdf_text(s->d, b);
-    snprintf(b, sizeof b, "p_full = P(%s %zu of %zu heavy) = %s", p->count_at_least ? "at least" : "exactly", tr->k_heavy,
-             tr->n_trucks, bd_pdf_sci(s->d, r->p_full, 4, "p_full"));
+    snprintf(b, sizeof b, "p_full = P(%s %zu of %zu heavy) = %s",
+             p->count_at_least ? "at least" : "exactly", tr->k_heavy, tr->n_trucks,
+             bd_pdf_sci(s->d, r->p_full, 4, "p_full"));
     bd_pdf_formula(s->d, b);
   } else {
     snprintf(b, sizeof b, "p_full = %s (given in the input)", sig(s, r->p_full, 4, "p_full"));
     bd_pdf_formula(s->d, b);
   }
-  snprintf(b, sizeof b, "absorption of E3 = %s (%s); acceptance threshold p ≥ %s", num(s, r->absorption, 3, "absorption"),
-           r->absorption_computed ? "rule method-1959.absorption" : "given", bd_pdf_sci(s->d, r->threshold, 2, "threshold"));
+  snprintf(b, sizeof b, "absorption of E3 = %s (%s); acceptance threshold p ≥ %s",
+           num(s, r->absorption, 3, "absorption"),
+           r->absorption_computed ? "rule method-1959.absorption" : "given",
+           bd_pdf_sci(s->d, r->threshold, 2, "threshold"));
   bd_pdf_formula(s->d, b);
   snprintf(b, sizeof b,
-           "Probabilities (rule method-1959.probabilities): free oscillations in phase %s, oscillating axle %s, "
-           "oscillating in phase %s, obstruction in the middle fifth %s, in both lanes %s, two different effects in "
+           "Probabilities (rule method-1959.probabilities): free oscillations in phase %s, oscillating "
+           "axle %s, "
+           "oscillating in phase %s, obstruction in the middle fifth %s, in both lanes %s, two "
+           "different effects in "
            "phase %s.",
-           num(s, p->p_free_in_phase, 2, "p"), num(s, p->p_oscillating, 2, "p"), num(s, p->p_oscillating_in_phase, 2, "p"),
-           num(s, p->p_obstruction_middle_fifth, 2, "p"), num(s, p->p_obstruction_both_lanes, 2, "p"),
-           num(s, p->p_combination_in_phase, 2, "p"));
+           num(s, p->p_free_in_phase, 2, "p"), num(s, p->p_oscillating, 2, "p"),
+           num(s, p->p_oscillating_in_phase, 2, "p"), num(s, p->p_obstruction_middle_fifth, 2, "p"),
+           num(s, p->p_obstruction_both_lanes, 2, "p"), num(s, p->p_combination_in_phase, 2, "p"));
   bd_pdf_space(s->d, 2.0);
   bd_pdf_text(s->d, b);
 }
@@ -681,20 +780,28 @@ static void blk_method_parameters(sheet *s) {
 static void blk_candidates(sheet *s) {
   const bd_method1959_result *r = &s->r->method.method;
   bd_pdf_heading(s->d, 2, "Candidate combinations");
-  bd_pdf_table t = {6, {2.2, 3.0, 3.4, 1.3, 1.2, 1.6},
-                    {BD_ALIGN_LEFT, BD_ALIGN_LEFT, BD_ALIGN_LEFT, BD_ALIGN_RIGHT, BD_ALIGN_CENTER, BD_ALIGN_RIGHT},
-                    {"Candidate", "Description", "Probability", "p", "Accepted", "Increment [%]"}, 0.0};
+  bd_pdf_table t = {
+      6,
+      {2.2, 3.0, 3.4, 1.3, 1.2, 1.6},
+      {BD_ALIGN_LEFT, BD_ALIGN_LEFT, BD_ALIGN_LEFT, BD_ALIGN_RIGHT, BD_ALIGN_CENTER, BD_ALIGN_RIGHT},
+      {"Candidate", "Description", "Probability", "p", "Accepted", "Increment [%]"},
+      0.0};
   bd_pdf_table_begin(s->d, &t);
   for (size_t k = 0; k < r->n_candidates && k < BD_METHOD1959_MAX_CANDIDATES; k++) {
     const bd_method1959_candidate *c = &r->candidate[k];
-    const char *cells[6] = {c->name, c->description, c->formula, bd_pdf_sci(s->d, c->probability, 3, "probability"),
-                            c->accepted ? "yes" : "no", num(s, c->increment_pct, 2, "increment")};
+    const char *cells[6] = {c->name,
+                            c->description,
+                            c->formula,
+                            bd_pdf_sci(s->d, c->probability, 3, "probability"),
+                            c->accepted ? "yes" : "no",
+                            num(s, c->increment_pct, 2, "increment")};
     bd_pdf_table_row(s->d, cells, k == r->governing ? BD_ROW_SHADE : BD_ROW_NORMAL);
   }
   bd_pdf_table_end(s->d);
-  bd_pdf_paragraph(s->d, BD_FONT_OBLIQUE, 0.0,
-                   "Increment = Σ_e (axles_e × E_e × r), E3 reduced by (1 - absorption). Shaded: the governing "
-                   "(largest accepted) combination.");
+  bd_pdf_paragraph(
+      s->d, BD_FONT_OBLIQUE, 0.0,
+      "Increment = Σ_e (axles_e × E_e × r), E3 reduced by (1 - absorption). Shaded: the governing "
+      "(largest accepted) combination.");
   bd_pdf_space(s->d, 4.0);
 }
 
@@ -702,16 +809,21 @@ static void blk_allowance(sheet *s) {
   const bd_design_method *m = &s->r->method;
   char b[TXT];
   bd_pdf_heading(s->d, 2, "Resulting allowance");
-  const char *gov = m->method.governing != BD_METHOD1959_NONE && m->method.governing < m->method.n_candidates
-                        ? m->method.candidate[m->method.governing].name
-                        : "none accepted";
-  snprintf(b, sizeof b, "I_1959 = max accepted increment = %s %% (governing: %s)", num(s, m->method.allowance_pct, 2, "allowance"), gov);
+  const char *gov =
+      m->method.governing != BD_METHOD1959_NONE && m->method.governing < m->method.n_candidates
+          ? m->method.candidate[m->method.governing].name
+          : "none accepted";
+  snprintf(b, sizeof b, "I_1959 = max accepted increment = %s %% (governing: %s)",
+           num(s, m->method.allowance_pct, 2, "allowance"), gov);
   bd_pdf_paragraph(s->d, BD_FONT_BOLD, 14.0, b);
-  snprintf(b, sizeof b, "Dynamic factor 1 + I/100 = %s", num(s, m->allowance_factor, 4, "allowance factor"));
+  snprintf(b, sizeof b, "Dynamic factor 1 + I/100 = %s",
+           num(s, m->allowance_factor, 4, "allowance factor"));
   bd_pdf_paragraph(s->d, BD_FONT_BOLD, 14.0, b);
   if (m->method.axle_limit_reached)
-    bd_pdf_text(s->d, "Note: a combination with the maximum number of axles enumerated was accepted; more axles "
-                      "might be accepted too (see warnings).");
+    bd_pdf_text(
+        s->d,
+        "Note: a combination with the maximum number of axles enumerated was accepted; more axles "
+        "might be accepted too (see warnings).");
   bd_pdf_space(s->d, 4.0);
 }
 
@@ -721,20 +833,28 @@ static void blk_definitions(sheet *s) {
   const bd_design_result *r = s->r;
   char b[TXT * 2];
   bd_pdf_heading(s->d, 2, "Definitions used");
-  bd_pdf_bullet(s->d, "DAF (deflection) = max_t w(x*, t) / max static w(x*), x* the section of the largest static "
-                      "deflection; DAmF the same for the sagging moment; FDAmF = largest total moment anywhere over "
-                      "the largest static moment anywhere [GonzalezSchmidt2017]. Static maxima are exact (influence "
-                      "lines), not sampled.");
-  bd_pdf_bullet(s->d, "Time window: from the first axle's entry until the last axle leaves, plus the free-vibration "
-                      "time of the analysis options (the \"whole time history\" definition).");
+  bd_pdf_bullet(
+      s->d,
+      "DAF (deflection) = max_t w(x*, t) / max static w(x*), x* the section of the largest static "
+      "deflection; DAmF the same for the sagging moment; FDAmF = largest total moment anywhere over "
+      "the largest static moment anywhere [GonzalezSchmidt2017]. Static maxima are exact (influence "
+      "lines), not sampled.");
+  bd_pdf_bullet(
+      s->d,
+      "Time window: from the first axle's entry until the last axle leaves, plus the free-vibration "
+      "time of the analysis options (the \"whole time history\" definition).");
   snprintf(b, sizeof b,
-           "Statistics over the road profiles at each speed: mean, sample standard deviation σ, %s confidence "
+           "Statistics over the road profiles at each speed: mean, sample standard deviation σ, %s "
+           "confidence "
            "interval of the mean (Student t), characteristic value mean + k σ with k = %s.",
-           qty(s, s->md->analysis.confidence, BD_Q_PERCENT, 0, "confidence"), num(s, s->md->analysis.characteristic_k, 2, "k"));
+           qty(s, s->md->analysis.confidence, BD_Q_PERCENT, 0, "confidence"),
+           num(s, s->md->analysis.characteristic_k, 2, "k"));
   bd_pdf_bullet(s->d, b);
   snprintf(b, sizeof b,
-           "Governing parameters [HumarKashif1993]: α = v / (2 L f_1) = %s at %s; φ = f_v / f_1; κ = m_v / (m L) = %s.",
-           num(s, r->envelope.alpha, 4, "alpha"), qty(s, r->envelope.speed, BD_Q_SPEED, 1, "speed"), num(s, r->envelope.kappa, 4, "kappa"));
+           "Governing parameters [HumarKashif1993]: α = v / (2 L f_1) = %s at %s; φ = f_v / f_1; κ = "
+           "m_v / (m L) = %s.",
+           num(s, r->envelope.alpha, 4, "alpha"), qty(s, r->envelope.speed, BD_Q_SPEED, 1, "speed"),
+           num(s, r->envelope.kappa, 4, "kappa"));
   bd_pdf_bullet(s->d, b);
 }
 
@@ -758,22 +878,28 @@ static void blk_daf_plot(sheet *s) {
   snprintf(lc, sizeof lc, "%s CI of the mean", qty(s, m->confidence, BD_Q_PERCENT, 0, "confidence"));
   bd_plot p;
   bd_plot_init(&p, "Moment DAF vs speed over the road profiles", xl, "DAF [-]");
-  if (m->ci_defined) bd_plot_add(&p, BD_PLOT_BAND, v, m->moment_ci_low, m->moment_ci_high, n, BD_COLOR_LIGHT_BLUE, lc);
-  bd_plot_series *a = bd_plot_add(&p, BD_PLOT_LINE, v, m->moment_mean, NULL, n, BD_COLOR_BLUE, "mean moment DAF (DAmF)");
+  if (m->ci_defined)
+    bd_plot_add(&p, BD_PLOT_BAND, v, m->moment_ci_low, m->moment_ci_high, n, BD_COLOR_LIGHT_BLUE, lc);
+  bd_plot_series *a =
+      bd_plot_add(&p, BD_PLOT_LINE, v, m->moment_mean, NULL, n, BD_COLOR_BLUE, "mean moment DAF (DAmF)");
   if (a) a->width = 1.3;
   if (m->n_profiles > 1) {
     bd_plot_series *c = bd_plot_add(&p, BD_PLOT_LINE, v, m->moment_char, NULL, n, BD_COLOR_RED, lk);
     if (c) c->dash = 1;
   }
-  bd_plot_series *w = bd_plot_add(&p, BD_PLOT_LINE, v, m->deflection_mean, NULL, n, BD_COLOR_GREY, "mean deflection DAF");
+  bd_plot_series *w = bd_plot_add(&p, BD_PLOT_LINE, v, m->deflection_mean, NULL, n, BD_COLOR_GREY,
+                                  "mean deflection DAF");
   if (w) w->dash = 2;
   if (n <= 12) {
-    bd_plot_series *pt = bd_plot_add(&p, BD_PLOT_POINTS, v, m->moment_mean, NULL, n, BD_COLOR_BLUE, NULL);
+    bd_plot_series *pt =
+        bd_plot_add(&p, BD_PLOT_POINTS, v, m->moment_mean, NULL, n, BD_COLOR_BLUE, NULL);
     if (pt) pt->marker = 1;
   }
-  bd_plot_series *h = bd_plot_add(&p, BD_PLOT_HLINE, NULL, NULL, NULL, 0, BD_COLOR_ORANGE, "1959 allowance factor");
+  bd_plot_series *h =
+      bd_plot_add(&p, BD_PLOT_HLINE, NULL, NULL, NULL, 0, BD_COLOR_ORANGE, "1959 allowance factor");
   if (h) h->value = s->r->method.allowance_factor, h->dash = 1;
-  bd_plot_series *cv = bd_plot_add(&p, BD_PLOT_VLINE, NULL, NULL, NULL, 0, BD_COLOR_GREEN, "critical speed");
+  bd_plot_series *cv =
+      bd_plot_add(&p, BD_PLOT_VLINE, NULL, NULL, NULL, 0, BD_COLOR_GREEN, "critical speed");
   if (cv) cv->value = s->r->simulation.critical_speed * f, cv->dash = 2;
   double cx[1] = {s->r->simulation.critical_speed * f}, cy[1] = {s->r->simulation.daf_deflection};
   bd_plot_series *cp = bd_plot_add(&p, BD_PLOT_POINTS, cx, cy, NULL, 1, BD_COLOR_GREEN, NULL);
@@ -798,11 +924,14 @@ static void blk_daf_table(sheet *s) {
   kv_begin(s);
   snprintf(b, sizeof b, "%zu speeds × %zu profiles", m->n_speeds, m->n_profiles);
   kv(s, "Runs", "", b, "");
-  kv(s, "Largest mean moment DAF", "DAF_mean", num(s, m->daf_mean, 4, "DAF mean"), qty(s, m->speed_mean, BD_Q_SPEED, 1, "speed"));
+  kv(s, "Largest mean moment DAF", "DAF_mean", num(s, m->daf_mean, 4, "DAF mean"),
+     qty(s, m->speed_mean, BD_Q_SPEED, 1, "speed"));
   snprintf(k, sizeof k, "mean + %s σ", num(s, m->k, 1, "k"));
   kv(s, "Largest characteristic moment DAF", "DAF_k", num(s, m->daf_char, 4, "DAF char"), k);
-  kv(s, "Standard deviation there", "σ", num(s, m->sd_char, 4, "sd"), qty(s, m->speed_char, BD_Q_SPEED, 1, "speed"));
-  kv(s, "Critical speed (largest mean deflection DAF)", "v_cr", qty(s, m->critical_speed, BD_Q_SPEED, 1, "speed"), "");
+  kv(s, "Standard deviation there", "σ", num(s, m->sd_char, 4, "sd"),
+     qty(s, m->speed_char, BD_Q_SPEED, 1, "speed"));
+  kv(s, "Critical speed (largest mean deflection DAF)", "v_cr",
+     qty(s, m->critical_speed, BD_Q_SPEED, 1, "speed"), "");
   kv(s, "Deflection DAF at v_cr", "DAF_w", num(s, m->daf_deflection, 4, "DAF w"), "");
   snprintf(b, sizeof b, "%zu", m->contact_losses);
   kv(s, "Contact losses (all runs)", "", b, m->contact_losses ? "wheels left the deck (warning)" : "");
@@ -832,12 +961,13 @@ static void blk_history_plot(sheet *s) {
   bd_pdf_need(s->d, PLOT_H + 40.0); /* keep the heading with its plot */
   bd_pdf_heading(s->d, 2, "Response history at the critical speed");
   char title[160], yl[48];
-  snprintf(title, sizeof title, "Deflection at x = %s, v = %s (profile 1)", qty(s, m->x_section, BD_Q_LENGTH, 2, "x"),
-           qty(s, m->history_speed, BD_Q_SPEED, 1, "speed"));
+  snprintf(title, sizeof title, "Deflection at x = %s, v = %s (profile 1)",
+           qty(s, m->x_section, BD_Q_LENGTH, 2, "x"), qty(s, m->history_speed, BD_Q_SPEED, 1, "speed"));
   snprintf(yl, sizeof yl, "deflection w [%s], down +", bd_pdf_unit(s->d, BD_Q_SMALL_LENGTH));
   bd_plot p;
   bd_plot_init(&p, title, "time t [s]", yl);
-  bd_plot_series *a = bd_plot_add(&p, BD_PLOT_LINE, m->t, ws, NULL, n, BD_COLOR_GREY, "static (axle loads at the same positions)");
+  bd_plot_series *a = bd_plot_add(&p, BD_PLOT_LINE, m->t, ws, NULL, n, BD_COLOR_GREY,
+                                  "static (axle loads at the same positions)");
   if (a) a->dash = 1;
   bd_plot_series *b = bd_plot_add(&p, BD_PLOT_LINE, m->t, wt, NULL, n, BD_COLOR_BLUE, "total (dynamic)");
   if (b) b->width = 1.1;
@@ -846,7 +976,8 @@ static void blk_history_plot(sheet *s) {
   bd_plot_draw(s->d, &p, PLOT_H);
   char line[TXT];
   snprintf(line, sizeof line, "Largest static %s, largest total %s in this run: ratio %s.",
-           qty(s, smax / f, BD_Q_SMALL_LENGTH, 2, "w static"), qty(s, tmax / f, BD_Q_SMALL_LENGTH, 2, "w total"),
+           qty(s, smax / f, BD_Q_SMALL_LENGTH, 2, "w static"),
+           qty(s, tmax / f, BD_Q_SMALL_LENGTH, 2, "w total"),
            num(s, smax > 0.0 ? tmax / smax : (double)NAN, 3, "history ratio"));
   bd_pdf_text(s->d, line);
   free(ws);
@@ -857,21 +988,26 @@ static void blk_envelope(sheet *s) {
   char b[TXT];
   bd_pdf_need(s->d, PLOT_H + 40.0);
   bd_pdf_heading(s->d, 2, "Humar-Kashif design envelope");
-  snprintf(b, sizeof b,
-           "The design vehicle as one undamped sprung mass of %s (κ = %s) at the highest design speed %s "
-           "(α = %s); DAF of the deflection for φ from 0 to %s. Envelope point: DAF = %s at φ = %s.",
-           qty(s, e->vehicle_mass, BD_Q_MASS, 1, "vehicle mass"), num(s, e->kappa, 4, "kappa"),
-           qty(s, e->speed, BD_Q_SPEED, 1, "speed"), num(s, e->alpha, 4, "alpha"), num(s, BD_DESIGN_HK_PHI_MAX, 1, "phi"),
-           num(s, e->envelope, 4, "envelope"), num(s, e->phi_at, 2, "phi"));
+  snprintf(
+      b, sizeof b,
+      "The design vehicle as one undamped sprung mass of %s (κ = %s) at the highest design speed %s "
+      "(α = %s); DAF of the deflection for φ from 0 to %s. Envelope point: DAF = %s at φ = %s.",
+      qty(s, e->vehicle_mass, BD_Q_MASS, 1, "vehicle mass"), num(s, e->kappa, 4, "kappa"),
+      qty(s, e->speed, BD_Q_SPEED, 1, "speed"), num(s, e->alpha, 4, "alpha"),
+      num(s, BD_DESIGN_HK_PHI_MAX, 1, "phi"), num(s, e->envelope, 4, "envelope"),
+      num(s, e->phi_at, 2, "phi"));
   bd_pdf_text(s->d, b);
   bd_plot p;
   bd_plot_init(&p, "Sprung-mass DAF vs frequency ratio φ = f_v / f_1", "φ [-]", "DAF [-]");
-  bd_plot_series *a = bd_plot_add(&p, BD_PLOT_LINE, e->phi, e->daf, NULL, BD_DESIGN_HK_POINTS, BD_COLOR_BLUE, "sprung mass, this α and κ");
+  bd_plot_series *a = bd_plot_add(&p, BD_PLOT_LINE, e->phi, e->daf, NULL, BD_DESIGN_HK_POINTS,
+                                  BD_COLOR_BLUE, "sprung mass, this α and κ");
   if (a) a->width = 1.2;
   double px[1] = {e->phi_at}, py[1] = {e->envelope};
-  bd_plot_series *pt = bd_plot_add(&p, BD_PLOT_POINTS, px, py, NULL, 1, BD_COLOR_RED, "envelope point (max)");
+  bd_plot_series *pt =
+      bd_plot_add(&p, BD_PLOT_POINTS, px, py, NULL, 1, BD_COLOR_RED, "envelope point (max)");
   if (pt) pt->marker = 1;
-  bd_plot_series *h = bd_plot_add(&p, BD_PLOT_HLINE, NULL, NULL, NULL, 0, BD_COLOR_GREY, "moving force (φ = 0)");
+  bd_plot_series *h =
+      bd_plot_add(&p, BD_PLOT_HLINE, NULL, NULL, NULL, 0, BD_COLOR_GREY, "moving force (φ = 0)");
   if (h) h->value = e->daf[0], h->dash = 2;
   p.legend = BD_LEGEND_LOWER_RIGHT;
   bd_plot_draw(s->d, &p, PLOT_H - 20.0);
@@ -892,39 +1028,52 @@ static void code_value(sheet *s, const bd_codes_row *w, char *buf, size_t size) 
     return;
   }
   int pct = strcmp(w->value_unit, "percent") == 0;
-  snprintf(buf, size, "%s = %s%s", w->quantity, num(s, w->value, pct ? 1 : 3, w->rule_id), pct ? " %" : "");
+  snprintf(buf, size, "%s = %s%s", w->quantity, num(s, w->value, pct ? 1 : 3, w->rule_id),
+           pct ? " %" : "");
 }
 
 static void blk_codes_table(sheet *s) {
   const bd_codes_table *t = &s->r->codes;
   const bd_codes_input *in = &s->r->codes_input;
   char b[TXT];
-  snprintf(b, sizeof b,
-           "Each allowance as the code states it, its clause and status, the equivalent factor on the static "
-           "effect and what it applies to; covered when the factor is at least the simulated DAF (%s = %s; "
-           "fatigue rows: the mean %s), margin = factor - DAF. Shaded red: not covered; yellow: provision to "
-           "verify. Notes by row number below the table.",
-           in->daf_label, num(s, in->daf_char, 4, "DAF char"), num(s, in->daf_mean, 4, "DAF mean"));
+  snprintf(
+      b, sizeof b,
+      "Each allowance as the code states it, its clause and status, the equivalent factor on the static "
+      "effect and what it applies to; covered when the factor is at least the simulated DAF (%s = %s; "
+      "fatigue rows: the mean %s), margin = factor - DAF. Shaded red: not covered; yellow: provision to "
+      "verify. Notes by row number below the table.",
+      in->daf_label, num(s, in->daf_char, 4, "DAF char"), num(s, in->daf_mean, 4, "DAF mean"));
   bd_pdf_text(s->d, b);
-  bd_pdf_table tt = {8, {0.5, 2.5, 1.9, 1.4, 0.9, 2.3, 1.1, 1.4},
-                     {BD_ALIGN_RIGHT, BD_ALIGN_LEFT, BD_ALIGN_LEFT, BD_ALIGN_LEFT, BD_ALIGN_RIGHT, BD_ALIGN_LEFT,
-                      BD_ALIGN_LEFT, BD_ALIGN_LEFT},
-                     {"#", "Rule, clause", "Case", "Code value", "Factor", "Applies to", "Status", "Cover (margin)"},
-                     7.5};
+  bd_pdf_table tt = {
+      8,
+      {0.5, 2.5, 1.9, 1.4, 0.9, 2.3, 1.1, 1.4},
+      {BD_ALIGN_RIGHT, BD_ALIGN_LEFT, BD_ALIGN_LEFT, BD_ALIGN_LEFT, BD_ALIGN_RIGHT, BD_ALIGN_LEFT,
+       BD_ALIGN_LEFT, BD_ALIGN_LEFT},
+      {"#", "Rule, clause", "Case", "Code value", "Factor", "Applies to", "Status", "Cover (margin)"},
+      7.5};
   bd_pdf_table_begin(s->d, &tt);
   for (size_t i = 0; i < t->n_rows && i < BD_CODES_MAX_ROWS; i++) {
     const bd_codes_row *w = &t->row[i];
     char no[16], prov[TXT], val[96], cov[96];
     snprintf(no, sizeof no, "%zu", i + 1);
-    if (strcmp(w->status, "method") == 0) snprintf(prov, sizeof prov, "%s", w->code[0] ? w->code : w->case_label);
-    else snprintf(prov, sizeof prov, "%s, %s", w->rule_id, w->clause);
+    if (strcmp(w->status, "method") == 0)
+      snprintf(prov, sizeof prov, "%s", w->code[0] ? w->code : w->case_label);
+    else
+      snprintf(prov, sizeof prov, "%s, %s", w->rule_id, w->clause);
     code_value(s, w, val, sizeof val);
     if (w->has_margin)
       snprintf(cov, sizeof cov, "%s (%s%s)", bd_codes_cover_name(w->cover), w->margin >= 0.0 ? "+" : "",
                num(s, w->margin, 3, "margin"));
-    else snprintf(cov, sizeof cov, "%s", bd_codes_cover_name(w->cover));
-    const char *c[8] = {no, prov, w->case_label, val, w->has_factor ? num(s, w->factor, 3, w->rule_id) : "—",
-                        w->applies_to, w->status, cov};
+    else
+      snprintf(cov, sizeof cov, "%s", bd_codes_cover_name(w->cover));
+    const char *c[8] = {no,
+                        prov,
+                        w->case_label,
+                        val,
+                        w->has_factor ? num(s, w->factor, 3, w->rule_id) : "—",
+                        w->applies_to,
+                        w->status,
+                        cov};
     bd_pdf_table_row(s->d, c, row_style_cover(w));
   }
   bd_pdf_table_end(s->d);
@@ -936,7 +1085,8 @@ static void blk_codes_table(sheet *s) {
     for (size_t k = 0; k < i; k++) seen |= strcmp(t->row[k].code, w->code) == 0;
     if (seen) continue;
     char line[TXT];
-    snprintf(line, sizeof line, "%s (%s)%s%s", w->code, w->edition, w->status_text[0] ? ": " : "", w->status_text);
+    snprintf(line, sizeof line, "%s (%s)%s%s", w->code, w->edition, w->status_text[0] ? ": " : "",
+             w->status_text);
     bd_pdf_bullet(s->d, line);
   }
   bd_pdf_heading(s->d, 2, "Notes to the comparison");
@@ -976,13 +1126,15 @@ static void blk_codes_chart(sheet *s) {
     const bd_codes_row *w = &t->row[i];
     if (!w->has_factor) continue;
     char full[TXT];
-    if (strcmp(w->status, "method") == 0) snprintf(full, sizeof full, "%s", w->case_label[0] ? w->case_label : w->code);
-    else snprintf(full, sizeof full, "%zu %s, %s", i + 1, w->rule_id, w->case_label);
+    if (strcmp(w->status, "method") == 0)
+      snprintf(full, sizeof full, "%s", w->case_label[0] ? w->case_label : w->code);
+    else
+      snprintf(full, sizeof full, "%zu %s, %s", i + 1, w->rule_id, w->case_label);
     shorten(full, 48, lab[b.n], sizeof lab[b.n]);
     b.label[b.n] = lab[b.n];
     b.value[b.n] = w->factor;
-    b.color[b.n] = strcmp(w->status, "method") == 0 ? BD_COLOR_ORANGE
-                   : w->cover == BD_CODES_COVERED ? BD_COLOR_LIGHT_GREEN
+    b.color[b.n] = strcmp(w->status, "method") == 0   ? BD_COLOR_ORANGE
+                   : w->cover == BD_CODES_COVERED     ? BD_COLOR_LIGHT_GREEN
                    : w->cover == BD_CODES_NOT_COVERED ? BD_COLOR_LIGHT_RED
                                                       : BD_COLOR_LIGHT_GREY;
     b.n++;
@@ -1009,9 +1161,10 @@ static void blk_codes_chart(sheet *s) {
     return;
   }
   bd_plot_bars(s->d, &b);
-  bd_pdf_paragraph(s->d, BD_FONT_OBLIQUE, 0.0,
-                   "Green: covers the simulated DAF; red: does not; grey: not comparable like for like; orange: "
-                   "method rows (1959 method, Humar-Kashif envelope, simulation).");
+  bd_pdf_paragraph(
+      s->d, BD_FONT_OBLIQUE, 0.0,
+      "Green: covers the simulated DAF; red: does not; grey: not comparable like for like; orange: "
+      "method rows (1959 method, Humar-Kashif envelope, simulation).");
   bd_pdf_space(s->d, 4.0);
 }
 
@@ -1021,7 +1174,8 @@ static void blk_member_note(sheet *s) {
   const bd_design_members *m = &s->r->members;
   bd_pdf_text(s->d, m->note);
   kv_begin(s);
-  kv(s, "Simulated mean moment DAF (largest over speeds)", "", num(s, m->daf_moment, 4, "DAF moment"), "");
+  kv(s, "Simulated mean moment DAF (largest over speeds)", "", num(s, m->daf_moment, 4, "DAF moment"),
+     "");
   kv(s, "Simulated end-shear (reaction) DAF", "", num(s, m->daf_reaction, 4, "DAF reaction"),
      qty(s, m->speed_reaction, BD_Q_SPEED, 1, "speed"));
   bd_pdf_table_end(s->d);
@@ -1034,8 +1188,10 @@ static int flag_style(bd_resonance_flag f) {
 static void omitted_note(sheet *s, size_t omitted) {
   if (!omitted) return;
   char b[160];
-  snprintf(b, sizeof b, "%zu clear rows of modes %d and higher not listed (JSON output: bridgedyn resonance FILE --json).",
-           omitted, RES_MODES_SHOWN + 1);
+  snprintf(
+      b, sizeof b,
+      "%zu clear rows of modes %d and higher not listed (JSON output: bridgedyn resonance FILE --json).",
+      omitted, RES_MODES_SHOWN + 1);
   bd_pdf_paragraph(s->d, BD_FONT_OBLIQUE, 0.0, b);
   bd_pdf_space(s->d, 4.0);
 }
@@ -1047,9 +1203,12 @@ static void blk_resonance_bands(sheet *s) {
            qty(s, r->margin, BD_Q_PERCENT, 0, "margin"));
   bd_pdf_text(s->d, b);
   bd_pdf_heading(s->d, 2, "Bridge frequencies against the vehicle frequency bands");
-  bd_pdf_table t = {6, {0.8, 1.2, 2.2, 1.8, 1.0, 1.3},
-                    {BD_ALIGN_CENTER, BD_ALIGN_RIGHT, BD_ALIGN_LEFT, BD_ALIGN_RIGHT, BD_ALIGN_CENTER, BD_ALIGN_RIGHT},
-                    {"Mode", "f [Hz]", "Vehicle band", "Band [Hz]", "Flag", "Margin [%]"}, 0.0};
+  bd_pdf_table t = {
+      6,
+      {0.8, 1.2, 2.2, 1.8, 1.0, 1.3},
+      {BD_ALIGN_CENTER, BD_ALIGN_RIGHT, BD_ALIGN_LEFT, BD_ALIGN_RIGHT, BD_ALIGN_CENTER, BD_ALIGN_RIGHT},
+      {"Mode", "f [Hz]", "Vehicle band", "Band [Hz]", "Flag", "Margin [%]"},
+      0.0};
   bd_pdf_table_begin(s->d, &t);
   size_t omitted = 0;
   for (size_t i = 0; i < r->n_bands && i < BD_RES_MAX_BAND_ROWS; i++) {
@@ -1061,7 +1220,12 @@ static void blk_resonance_bands(sheet *s) {
     char m[16], band[64];
     snprintf(m, sizeof m, "%zu", w->mode + 1);
     snprintf(band, sizeof band, "%s – %s", num(s, w->f_lo, 2, "band"), num(s, w->f_hi, 2, "band"));
-    const char *c[6] = {m, num(s, w->f, 3, "f"), w->band, band, bd_resonance_flag_name(w->flag), num(s, w->margin_percent, 1, "margin")};
+    const char *c[6] = {m,
+                        num(s, w->f, 3, "f"),
+                        w->band,
+                        band,
+                        bd_resonance_flag_name(w->flag),
+                        num(s, w->margin_percent, 1, "margin")};
     bd_pdf_table_row(s->d, c, flag_style(w->flag));
   }
   bd_pdf_table_end(s->d);
@@ -1077,9 +1241,12 @@ static void blk_resonance_speeds(sheet *s) {
     bd_pdf_text(s->d, "(no deck features or axle spacings given)");
     return;
   }
-  bd_pdf_table t = {7, {2.4, 1.1, 0.8, 1.1, 1.4, 1.0, 1.2},
-                    {BD_ALIGN_LEFT, BD_ALIGN_RIGHT, BD_ALIGN_CENTER, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_CENTER, BD_ALIGN_RIGHT},
-                    {"Source", "s [m]", "Mode", "f [Hz]", vh, "Flag", "Margin [%]"}, 0.0};
+  bd_pdf_table t = {7,
+                    {2.4, 1.1, 0.8, 1.1, 1.4, 1.0, 1.2},
+                    {BD_ALIGN_LEFT, BD_ALIGN_RIGHT, BD_ALIGN_CENTER, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT,
+                     BD_ALIGN_CENTER, BD_ALIGN_RIGHT},
+                    {"Source", "s [m]", "Mode", "f [Hz]", vh, "Flag", "Margin [%]"},
+                    0.0};
   bd_pdf_table_begin(s->d, &t);
   size_t omitted = 0;
   for (size_t i = 0; i < r->n_speed && i < BD_RES_MAX_SPEED_ROWS; i++) {
@@ -1090,8 +1257,12 @@ static void blk_resonance_speeds(sheet *s) {
     }
     char m[16];
     snprintf(m, sizeof m, "%zu", w->mode + 1);
-    const char *c[7] = {w->source, num(s, w->spacing, 3, "s"), m, num(s, w->f, 3, "f"),
-                        num(s, w->v_res * bd_pdf_unit_factor(s->d, BD_Q_SPEED), 1, "v_res"), bd_resonance_flag_name(w->flag),
+    const char *c[7] = {w->source,
+                        num(s, w->spacing, 3, "s"),
+                        m,
+                        num(s, w->f, 3, "f"),
+                        num(s, w->v_res * bd_pdf_unit_factor(s->d, BD_Q_SPEED), 1, "v_res"),
+                        bd_resonance_flag_name(w->flag),
                         num(s, w->margin_percent, 1, "margin")};
     bd_pdf_table_row(s->d, c, flag_style(w->flag));
   }
@@ -1104,17 +1275,25 @@ static void blk_resonance_alpha(sheet *s) {
   char vh[48];
   snprintf(vh, sizeof vh, "v = 2 α L f_1 [%s]", bd_pdf_unit(s->d, BD_Q_SPEED));
   bd_pdf_heading(s->d, 2, "Speed of the moving-force DAF peak (α = 0.6)");
-  bd_pdf_table t = {6, {0.8, 1.2, 1.1, 1.8, 1.0, 1.8},
-                    {BD_ALIGN_CENTER, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_CENTER, BD_ALIGN_RIGHT},
-                    {"Span", "L [m]", "f_1 [Hz]", vh, "Flag", "α over the speed range"}, 0.0};
+  bd_pdf_table t = {
+      6,
+      {0.8, 1.2, 1.1, 1.8, 1.0, 1.8},
+      {BD_ALIGN_CENTER, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_RIGHT, BD_ALIGN_CENTER, BD_ALIGN_RIGHT},
+      {"Span", "L [m]", "f_1 [Hz]", vh, "Flag", "α over the speed range"},
+      0.0};
   bd_pdf_table_begin(s->d, &t);
   for (size_t i = 0; i < r->n_alpha && i < BD_RES_MAX_SPANS; i++) {
     const bd_resonance_alpha_row *w = &r->alpha[i];
     char sp[16], al[64];
     snprintf(sp, sizeof sp, "%zu", w->span + 1);
-    snprintf(al, sizeof al, "%s – %s", num(s, w->alpha_min, 3, "alpha"), num(s, w->alpha_max, 3, "alpha"));
-    const char *c[6] = {sp, num(s, w->L, 3, "L"), num(s, w->f1, 3, "f1"),
-                        num(s, w->v_alpha * bd_pdf_unit_factor(s->d, BD_Q_SPEED), 1, "v"), bd_resonance_flag_name(w->flag), al};
+    snprintf(al, sizeof al, "%s – %s", num(s, w->alpha_min, 3, "alpha"),
+             num(s, w->alpha_max, 3, "alpha"));
+    const char *c[6] = {sp,
+                        num(s, w->L, 3, "L"),
+                        num(s, w->f1, 3, "f1"),
+                        num(s, w->v_alpha * bd_pdf_unit_factor(s->d, BD_Q_SPEED), 1, "v"),
+                        bd_resonance_flag_name(w->flag),
+                        al};
     bd_pdf_table_row(s->d, c, flag_style(w->flag));
   }
   bd_pdf_table_end(s->d);
@@ -1124,15 +1303,16 @@ static void blk_resonance_other(sheet *s) {
   const bd_resonance_result *r = &s->r->resonance;
   char b[TXT + 128];
   for (size_t i = 0; i < r->n_critical && i < BD_RES_MAX_CRITICAL; i++) {
-    snprintf(b, sizeof b, "Critical speed of the sweep %s (α = %s): %s.", qty(s, r->critical[i].v, BD_Q_SPEED, 1, "v"),
-             num(s, r->critical[i].alpha, 4, "alpha"), bd_resonance_flag_name(r->critical[i].flag));
+    snprintf(b, sizeof b, "Critical speed of the sweep %s (α = %s): %s.",
+             qty(s, r->critical[i].v, BD_Q_SPEED, 1, "v"), num(s, r->critical[i].alpha, 4, "alpha"),
+             bd_resonance_flag_name(r->critical[i].flag));
     bd_pdf_bullet(s->d, b);
   }
   for (size_t i = 0; i < r->n_divine && i < BD_RES_MAX_SPANS; i++) {
     const bd_resonance_divine_row *w = &r->divine[i];
     if (!w->has_band) continue;
-    snprintf(b, sizeof b, "Span %zu (L = %s), %s [%s]: %s", w->span + 1, qty(s, w->L, BD_Q_LENGTH, 2, "L"), w->rule_id,
-             w->status, w->text);
+    snprintf(b, sizeof b, "Span %zu (L = %s), %s [%s]: %s", w->span + 1,
+             qty(s, w->L, BD_Q_LENGTH, 2, "L"), w->rule_id, w->status, w->text);
     bd_pdf_bullet(s->d, b);
   }
   if (r->footbridge.applicable) {
@@ -1144,7 +1324,8 @@ static void blk_resonance_other(sheet *s) {
   bd_pdf_text(s->d, b);
 }
 
-/* ---- notes ------------------------------------------------------------------------------------------ */
+/* ---- notes ------------------------------------------------------------------------------------------
+ */
 
 static void blk_assumptions(sheet *s) {
   bd_pdf_heading(s->d, 2, "Assumptions");
@@ -1163,14 +1344,15 @@ static void blk_warnings(sheet *s) {
   bd_pdf_heading(s->d, 2, "Warnings");
   for (size_t k = 0; k < s->md->n_vehicles; k++)
     if (fabs(s->md->vehicles[k].initial_bounce) > 1.0) {
-      snprintf(b, sizeof b, "Vehicle %zu: initial bounce A_v = %s > 1 means loss of wheel contact (seed 001).", k + 1,
+      snprintf(b, sizeof b,
+               "Vehicle %zu: initial bounce A_v = %s > 1 means loss of wheel contact (seed 001).", k + 1,
                num(s, s->md->vehicles[k].initial_bounce, 3, "A_v"));
       bd_pdf_bullet(s->d, b);
     }
-  if (r->method.pulsating_fraction > 1.0)
-    bd_pdf_bullet(s->d, "Design axle: A_v > 1, loss of contact.");
+  if (r->method.pulsating_fraction > 1.0) bd_pdf_bullet(s->d, "Design axle: A_v > 1, loss of contact.");
   if (r->simulation.contact_losses) {
-    snprintf(b, sizeof b, "%zu contact losses in the simulation: wheels left the deck; the DAF includes the impacts.",
+    snprintf(b, sizeof b,
+             "%zu contact losses in the simulation: wheels left the deck; the DAF includes the impacts.",
              r->simulation.contact_losses);
     bd_pdf_bullet(s->d, b);
   }
@@ -1183,49 +1365,70 @@ static void blk_warnings(sheet *s) {
   if (r->frequency.outside_band)
     bd_pdf_bullet(s->d, "f_1 lies outside the EN 1991-2 band: check the section properties and masses.");
   if (r->method.method.axle_limit_reached)
-    bd_pdf_bullet(s->d, "1959 method: a combination with the maximum number of axles enumerated was accepted; "
-                        "more axles might be accepted (raise design.axles).");
+    bd_pdf_bullet(s->d,
+                  "1959 method: a combination with the maximum number of axles enumerated was accepted; "
+                  "more axles might be accepted (raise design.axles).");
   if (r->method.method.governing == BD_METHOD1959_NONE)
     bd_pdf_bullet(s->d, "1959 method: no combination accepted; the allowance is 0.");
   size_t tv = 0;
-  for (size_t i = 0; i < r->codes.n_rows && i < BD_CODES_MAX_ROWS; i++) tv += strcmp(r->codes.row[i].status, "to-verify") == 0;
+  for (size_t i = 0; i < r->codes.n_rows && i < BD_CODES_MAX_ROWS; i++)
+    tv += strcmp(r->codes.row[i].status, "to-verify") == 0;
   if (tv) {
-    snprintf(b, sizeof b, "%zu code rows use provisions marked to verify: %s.", tv, BD_CODES_TO_VERIFY_TEXT);
+    snprintf(b, sizeof b, "%zu code rows use provisions marked to verify: %s.", tv,
+             BD_CODES_TO_VERIFY_TEXT);
     bd_pdf_bullet(s->d, b);
   }
   size_t nc = 0;
-  for (size_t i = 0; i < r->codes.n_rows && i < BD_CODES_MAX_ROWS; i++) nc += r->codes.row[i].cover == BD_CODES_NOT_COVERED;
+  for (size_t i = 0; i < r->codes.n_rows && i < BD_CODES_MAX_ROWS; i++)
+    nc += r->codes.row[i].cover == BD_CODES_NOT_COVERED;
   if (nc) {
-    snprintf(b, sizeof b, "%zu code allowances do not cover the simulated DAF (table of the code comparison).", nc);
+    snprintf(b, sizeof b,
+             "%zu code allowances do not cover the simulated DAF (table of the code comparison).", nc);
     bd_pdf_bullet(s->d, b);
   }
   if (r->resonance.n_flags) {
     snprintf(b, sizeof b, "%zu resonance rows inside or near a band (step 5).", r->resonance.n_flags);
     bd_pdf_bullet(s->d, b);
   }
-  bd_pdf_bullet(s->d, "Step 4: the deflection-based allowance is not valid for end shear on long spans nor for truss "
-                      "web members.");
+  bd_pdf_bullet(
+      s->d,
+      "Step 4: the deflection-based allowance is not valid for end shear on long spans nor for truss "
+      "web members.");
   for (size_t i = 0; i < bd_pdf_warning_count(s->d); i++) bd_pdf_bullet(s->d, bd_pdf_warning(s->d, i));
 }
 
 static void blk_references(sheet *s) {
   bd_pdf_heading(s->d, 2, "References");
-  bd_pdf_bullet(s->d, "[HRB1959] Highway Research Board, Dynamic Load Analysis and Design of Highway Bridges, 1959.");
-  bd_pdf_bullet(s->d, "[HumarKashif1993] J. L. Humar, A. M. Kashif, Dynamic response of bridges under travelling loads, "
-                      "Can. J. Civ. Eng. 20 (1993) 287-298.");
-  bd_pdf_bullet(s->d, "[GuptaTraillNash1980] R. K. Gupta, R. W. Traill-Nash, Bridge dynamic loading due to road surface "
-                      "irregularities and braking of vehicle, Earthquake Eng. Struct. Dyn. 8 (1980) 83-96.");
-  bd_pdf_bullet(s->d, "[GonzalezSchmidt2017] A. González, F. Schmidt, TRANSFORMERS D5.2, Effects on bridges of the various "
-                      "vehicle configurations, 2017.");
-  bd_pdf_bullet(s->d, "[Fryba1972] L. Frýba, Vibration of Solids and Structures under Moving Loads, 1972.");
-  bd_pdf_bullet(s->d, "[ISO8608] ISO 8608, Mechanical vibration - Road surface profiles - Reporting of measured data.");
+  bd_pdf_bullet(
+      s->d,
+      "[HRB1959] Highway Research Board, Dynamic Load Analysis and Design of Highway Bridges, 1959.");
+  bd_pdf_bullet(
+      s->d,
+      "[HumarKashif1993] J. L. Humar, A. M. Kashif, Dynamic response of bridges under travelling loads, "
+      "Can. J. Civ. Eng. 20 (1993) 287-298.");
+  bd_pdf_bullet(
+      s->d,
+      "[GuptaTraillNash1980] R. K. Gupta, R. W. Traill-Nash, Bridge dynamic loading due to road surface "
+      "irregularities and braking of vehicle, Earthquake Eng. Struct. Dyn. 8 (1980) 83-96.");
+  bd_pdf_bullet(s->d,
+                "[GonzalezSchmidt2017] A. González, F. Schmidt, TRANSFORMERS D5.2, Effects on bridges "
+                "of the various "
+                "vehicle configurations, 2017.");
+  bd_pdf_bullet(s->d,
+                "[Fryba1972] L. Frýba, Vibration of Solids and Structures under Moving Loads, 1972.");
+  bd_pdf_bullet(
+      s->d,
+      "[ISO8608] ISO 8608, Mechanical vibration - Road surface profiles - Reporting of measured data.");
   if (s->rules) {
     char b[TXT];
     snprintf(b, sizeof b, "Code provisions and 1959-method data read from %s:", s->rules_dir);
     bd_pdf_space(s->d, 3.0);
     bd_pdf_text(s->d, b);
-    bd_pdf_table t = {3, {2.0, 2.2, 5.8}, {BD_ALIGN_LEFT, BD_ALIGN_LEFT, BD_ALIGN_LEFT},
-                      {"Rules file", "Edition", "SHA-256"}, 6.5};
+    bd_pdf_table t = {3,
+                      {2.0, 2.2, 5.8},
+                      {BD_ALIGN_LEFT, BD_ALIGN_LEFT, BD_ALIGN_LEFT},
+                      {"Rules file", "Edition", "SHA-256"},
+                      6.5};
     bd_pdf_table_begin(s->d, &t);
     for (size_t i = 0; i < bd_rules_file_count(s->rules); i++) {
       const char *c[3] = {bd_rules_file_name(s->rules, i), bd_rules_file_edition(s->rules, i),
@@ -1241,14 +1444,16 @@ static void blk_key_results(sheet *s) {
   kv_begin(s);
   kv(s, "First frequency", "f_1", qty(s, r->frequency.f1, BD_Q_FREQUENCY, 3, "f1"),
      r->frequency.outside_band ? "OUTSIDE the EN 1991-2 band" : "");
-  kv(s, "Loaded frequency", "f_loaded", qty(s, r->frequency.f_loaded, BD_Q_FREQUENCY, 3, "f_loaded"), "Rayleigh");
+  kv(s, "Loaded frequency", "f_loaded", qty(s, r->frequency.f_loaded, BD_Q_FREQUENCY, 3, "f_loaded"),
+     "Rayleigh");
   char b[64];
   snprintf(b, sizeof b, "%s %%", num(s, r->method.method.allowance_pct, 2, "allowance"));
   kv(s, "1959 allowance", "I_1959", b, "");
   kv(s, "1959 dynamic factor", "1 + I", num(s, r->method.allowance_factor, 4, "factor"), "");
   kv(s, "Humar-Kashif envelope", "DAF_HK", num(s, r->envelope.envelope, 4, "envelope"), "");
   kv(s, "Simulated mean moment DAF", "DAF_mean", num(s, r->simulation.daf_mean, 4, "DAF mean"), "");
-  kv(s, "Simulated characteristic moment DAF", "DAF_k", num(s, r->simulation.daf_char, 4, "DAF char"), "");
+  kv(s, "Simulated characteristic moment DAF", "DAF_k", num(s, r->simulation.daf_char, 4, "DAF char"),
+     "");
   kv(s, "Critical speed", "v_cr", qty(s, r->simulation.critical_speed, BD_Q_SPEED, 1, "speed"), "");
   snprintf(b, sizeof b, "%zu", r->resonance.n_flags);
   kv(s, "Resonance rows flagged", "", b, "");
@@ -1307,13 +1512,15 @@ static bd_status check_blocks(const bd_template *t, bd_error *err) {
         char where[96];
         snprintf(where, sizeof where, "$.sections[%zu].blocks[%zu]", i, j);
         bd_error_set_file(err, t->file);
-        return bd_error_set(err, BD_ERR_REPORT, where, "unknown block \"%s\" (templates/README.md lists them)",
+        return bd_error_set(err, BD_ERR_REPORT, where,
+                            "unknown block \"%s\" (templates/README.md lists them)",
                             t->section[i].block[j]);
       }
   return BD_OK;
 }
 
-/* ---- entry points -------------------------------------------------------------------------------------- */
+/* ---- entry points
+ * -------------------------------------------------------------------------------------- */
 
 bd_report_params bd_report_params_default(void) {
   bd_report_params p;
@@ -1337,17 +1544,21 @@ static long long creation_time(const bd_report_params *p) {
 static void iso_date(long long t, char *buf, size_t size) {
   time_t tt = (time_t)t;
   struct tm tmv;
-  if (gmtime_r(&tt, &tmv)) strftime(buf, size, "%Y-%m-%d", &tmv);
-  else snprintf(buf, size, "?");
+  if (gmtime_r(&tt, &tmv))
+    strftime(buf, size, "%Y-%m-%d", &tmv);
+  else
+    snprintf(buf, size, "?");
 }
 
 static bd_status render(const bd_model *md, const bd_design_result *res, const bd_report_params *p,
                         const bd_report_simulation *sim, const bd_template *t, const bd_rules *rules,
-                        const char *rules_dir, const char *path, size_t *pages, size_t *warnings, bd_error *err) {
+                        const char *rules_dir, const char *path, size_t *pages, size_t *warnings,
+                        bd_error *err) {
   char date[32], title[BD_TEXT_MAX + 64];
   long long ct = creation_time(p);
   iso_date(ct, date, sizeof date);
-  snprintf(title, sizeof title, "Dynamic load allowance: %s", md->project.name[0] ? md->project.name : md->project.bridge_id);
+  snprintf(title, sizeof title, "Dynamic load allowance: %s",
+           md->project.name[0] ? md->project.name : md->project.bridge_id);
   bd_pdf_setup su;
   memset(&su, 0, sizeof su);
   su.page = md->project.page == 1 ? BD_PAGE_A4 : md->project.page == 2 ? BD_PAGE_LETTER : t->page;
@@ -1387,7 +1598,8 @@ bd_status bd_report_render_ex(const bd_model *md, const bd_design_result *res, c
                               const char *path, size_t *pages, size_t *warnings, bd_error *err) {
   bd_report_params def = bd_report_params_default();
   if (!p) p = &def;
-  if (!md || !res || !path) return bd_error_set(err, BD_ERR_INTERNAL, "bd_report_render", "NULL argument");
+  if (!md || !res || !path)
+    return bd_error_set(err, BD_ERR_INTERNAL, "bd_report_render", "NULL argument");
   bd_template *t = malloc(sizeof *t);
   if (!t) return bd_error_set(err, BD_ERR_NOMEM, "bd_report_render", "out of memory");
   bd_status st = bd_template_load(p->template_dir, p->template_name, t, err);

@@ -50,7 +50,7 @@ typedef struct {
   size_t section;
   size_t stride, skip;
   size_t n_contacts;
-  double *xc;          /* [BD_REPORT_HIST_MAX x BD_VBI_MAX_CONTACTS] contact positions [m] */
+  double *xc; /* [BD_REPORT_HIST_MAX x BD_VBI_MAX_CONTACTS] contact positions [m] */
 } hist_ctx;
 
 static void halve(hist_ctx *c) {
@@ -101,7 +101,8 @@ static bd_status history(const bd_model *md, const bd_modes *m, double v, double
                          bd_report_simulation *o, bd_error *err) {
   bd_model *one = malloc(sizeof *one);
   hist_ctx c = {o, 0, 1, 0, 0, calloc(BD_REPORT_HIST_MAX * BD_VBI_MAX_CONTACTS, sizeof(double))};
-  bd_status st = (one && c.xc) ? BD_OK : bd_error_set(err, BD_ERR_NOMEM, "bd_report_simulate", "out of memory");
+  bd_status st =
+      (one && c.xc) ? BD_OK : bd_error_set(err, BD_ERR_NOMEM, "bd_report_simulate", "out of memory");
   bd_road *roads[1] = {NULL};
   size_t n_roads = 0;
   bd_response *resp = NULL;
