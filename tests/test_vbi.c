@@ -18,6 +18,7 @@
 #include "bridgedyn/road.h"
 #include "bridgedyn/vbi.h"
 #include "bridgedyn/vehicle.h"
+#include "bridgedyn/vehicle_io.h"
 #include "harness.h"
 
 #define PI 3.14159265358979323846
@@ -353,31 +354,16 @@ static void test_trends(void) {
 
 /* ---- numerical properties ------------------------------------------ */
 
+/* The 40 t 2+3 truck of the library (rules/vehicles/truck5-40t.json: seed 004
+ * Table 4 stiffnesses, per axle = 2 x per side), as the CLI reads it. */
 static bd_vehicle truck40(void) {
-  /* the 40 t 2+3 truck of rules/vehicles/truck5-40t.json (seed 004 Table 4
-   * stiffnesses, per axle = 2 x per side) */
   bd_vehicle v = bd_vehicle_empty();
-  v.n_bodies = 2;
-  v.n_axles = 5;
-  v.n_joints = 1;
-  v.body[0] = (bd_vehicle_body){6000.0, 1.5e4, 0.72, 1.0};
-  v.body[1] = (bd_vehicle_body){29900.0, 4.0e5, 247400.0 / 29900.0, 1.8};
-  double x[5] = {0.0, 3.6, 9.9, 11.2, 12.5}, m[5] = {700, 1000, 800, 800, 800};
-  double ks[5] = {400e3, 1000e3, 750e3, 750e3, 750e3};
-  double kt[5] = {1750e3, 3500e3, 3500e3, 3500e3, 3500e3};
-  double kg[5] = {7000.0, 11500.0, 21500.0 / 3, 21500.0 / 3, 21500.0 / 3};
-  for (size_t j = 0; j < 5; j++) {
-    v.axle[j].x = x[j];
-    v.axle[j].mass = m[j];
-    v.axle[j].body = j < 2 ? 0 : 1;
-    v.suspension[j].stiffness = ks[j];
-    v.suspension[j].damping = 10e3;
-    v.tyre[j].stiffness = kt[j];
-    v.tyre[j].damping = 6e3;
-    v.static_load[j] = kg[j] * BD_VEHICLE_GRAVITY;
-  }
-  v.loads_given = 1;
-  v.joint[0] = (bd_vehicle_joint){0, 1, 3.1};
+  char name[128];
+  bd_error err;
+  bd_error_init(&err);
+  bd_status st = bd_vehicle_io_load(BD_SOURCE_DIR "/rules/vehicles/truck5-40t.json", &v, name,
+                                    sizeof name, &err);
+  bd_test_int(st, BD_OK, "library truck5-40t loads (%s %s)", err.where, err.message);
   return v;
 }
 
