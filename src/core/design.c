@@ -498,6 +498,15 @@ static bd_status evaluate_method(const bd_model *md, bd_design_result *r, bd_err
       assume(r, "%s (%s): computed by the simulation core, the largest over the design speeds",
              label[e], bd_method1959_effect_name((bd_method1959_effect)e));
   }
+  /* The paper bounds the shock effect at about 100% on short spans (tests: 60%):
+   * a larger computed value means the single axle rings in resonance with the
+   * bridge; say so rather than let it pass silently. */
+  if (!d->has_effect[BD_M1959_OBSTRUCTION] && dm->computed.pct[BD_M1959_OBSTRUCTION] > 100.0)
+    assume(r, "WARNING: computed E4 = %.0f%% exceeds the 1959 paper's bound of about 100%% "
+              "(tests 60%%) for the shock over an obstruction: the single axle's hop mode rings "
+              "in resonance with the bridge; check the axle model (design.axle_vehicle) or give "
+              "design.effects.E4",
+           dm->computed.pct[BD_M1959_OBSTRUCTION]);
   bd_method1959_input in;
   memset(&in, 0, sizeof in);
   in.span = r->frequency.ref_L;
