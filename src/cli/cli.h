@@ -37,8 +37,9 @@ int cli_fail(const bd_error *err);
 int cli_usage_error(const char *command, const char *fmt, ...)
     __attribute__((format(printf, 2, 3)));
 
-/* Load the input file into a heap-allocated model (free with free()). */
-bd_model *cli_load_model(const char *path, bd_error *err);
+/* Load the input file into a heap-allocated model (free with free());
+ * rules_dir (may be NULL: the default) holds the vehicle library. */
+bd_model *cli_load_model(const char *path, const char *rules_dir, bd_error *err);
 
 /* Add the "program" block (name, version, command, input file + checksum). */
 void cli_add_program(bd_jdoc *d, const char *command, const bd_model *m);

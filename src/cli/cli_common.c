@@ -102,13 +102,15 @@ int cli_parse(int argc, char **argv, const char *command, const char *allowed,
   return 0;
 }
 
-bd_model *cli_load_model(const char *path, bd_error *err) {
+bd_model *cli_load_model(const char *path, const char *rules_dir, bd_error *err) {
   bd_model *m = malloc(sizeof *m);
   if (!m) {
     bd_error_set(err, BD_ERR_NOMEM, "cli_load_model", "out of memory");
     return NULL;
   }
-  if (bd_input_load(path, m, err) != BD_OK) {
+  bd_input_options opt = bd_input_options_default();
+  opt.rules_dir = rules_dir;
+  if (bd_input_load_opts(path, &opt, m, err) != BD_OK) {
     free(m);
     return NULL;
   }

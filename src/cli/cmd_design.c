@@ -54,7 +54,7 @@ static bd_status load_axle(design_job *j, bd_error *err) {
 
 static bd_status run_design(const cli_options *o, design_job *j, bd_error *err) {
   memset(j, 0, sizeof *j);
-  j->md = cli_load_model(o->input, err);
+  j->md = cli_load_model(o->input, o->rules_dir, err);
   if (!j->md) return err->code;
   j->rules_dir = o->rules_dir ? o->rules_dir : bd_rules_default_dir();
   bd_status st = bd_rules_load(j->rules_dir, &j->rules, err);

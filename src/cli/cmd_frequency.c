@@ -167,7 +167,7 @@ int cmd_frequency(int argc, char **argv) {
   if (rc) return rc;
   bd_error err;
   bd_error_init(&err);
-  bd_model *md = cli_load_model(o.input, &err);
+  bd_model *md = cli_load_model(o.input, o.rules_dir, &err);
   if (!md) return cli_fail(&err);
   bd_modes *m = NULL;
   bd_freqcheck chk;

@@ -263,11 +263,11 @@ static int finish(const cli_options *o, const sim_setup *s, const bd_mf_result *
 
 int cmd_simulate(int argc, char **argv) {
   cli_options o;
-  int rc = cli_parse(argc, argv, "simulate", "json,csv,history-speed,threads,quiet", &o);
+  int rc = cli_parse(argc, argv, "simulate", "json,csv,history-speed,threads,rules,quiet", &o);
   if (rc) return rc;
   bd_error err;
   bd_error_init(&err);
-  bd_model *md = cli_load_model(o.input, &err);
+  bd_model *md = cli_load_model(o.input, o.rules_dir, &err);
   if (!md) return cli_fail(&err);
   if (!bd_model_is_moving_force(md)) {
     rc = cli_simulate_vbi(&o, md);
