@@ -408,9 +408,22 @@ static void blk_section_properties(sheet *s) {
         snprintf(b, sizeof b, "   = %s / %s = %s", sig(s, x->E_steel, 4, "E_s"), sig(s, x->E, 4, "E_c"),
                  num(s, x->modular_ratio, 3, "n"));
         bd_pdf_formula(s->d, b);
-        bd_pdf_formula(s->d, "A_tr = N A_g + b h / n;  y_na = (N A_g d_g/2 + (b h/n) y_c) / A_tr");
-        snprintf(b, sizeof b, "   y_na = %s m above the girder bottom",
-                 num(s, x->neutral_axis, 4, "y_na"));
+        { /* the transformed area and slab centroid, as section.c forms them */
+          double n = x->modular_ratio, Ng = (double)x->n_girders;
+          double A_tr = Ng * x->girder_area + x->width * x->depth / n;
+          double y_c = x->girder_depth + x->haunch + 0.5 * x->depth;
+          bd_pdf_formula(s->d, "A_tr = N A_g + b h / n");
+          snprintf(b, sizeof b, "     = %zu × %s + %s × %s / %s = %s m²", x->n_girders,
+                   sig(s, x->girder_area, 4, "A_g"), num(s, x->width, 3, "b"), num(s, x->depth, 3, "h"),
+                   num(s, n, 3, "n"), sig(s, A_tr, 4, "A_tr"));
+          bd_pdf_formula(s->d, b);
+          bd_pdf_formula(s->d, "y_c  = d_g + haunch + h/2");
+          snprintf(b, sizeof b, "     = %s + %s + %s/2 = %s m", num(s, x->girder_depth, 4, "d_g"),
+                   num(s, x->haunch, 4, "haunch"), num(s, x->depth, 4, "h"), num(s, y_c, 4, "y_c"));
+          bd_pdf_formula(s->d, b);
+        }
+        bd_pdf_formula(s->d, "y_na = (N A_g d_g/2 + (b h/n) y_c) / A_tr");
+        snprintf(b, sizeof b, "     = %s m above the girder bottom", num(s, x->neutral_axis, 4, "y_na"));
         bd_pdf_formula(s->d, b);
         bd_pdf_formula(s->d,
                        "I_tr = N (I_g + A_g (y_na - d_g/2)²) + (b/n) h³/12 + (b h/n)(y_c - y_na)²");
@@ -988,19 +1001,22 @@ static void blk_envelope(sheet *s) {
   char b[TXT];
   bd_pdf_need(s->d, PLOT_H + 40.0);
   bd_pdf_heading(s->d, 2, "Humar-Kashif design envelope");
-  snprintf(
-      b, sizeof b,
-      "The design vehicle as one undamped sprung mass of %s (κ = %s) at the highest design speed %s "
-      "(α = %s); DAF of the deflection for φ from 0 to %s. Envelope point: DAF = %s at φ = %s.",
-      qty(s, e->vehicle_mass, BD_Q_MASS, 1, "vehicle mass"), num(s, e->kappa, 4, "kappa"),
-      qty(s, e->speed, BD_Q_SPEED, 1, "speed"), num(s, e->alpha, 4, "alpha"),
-      num(s, BD_DESIGN_HK_PHI_MAX, 1, "phi"), num(s, e->envelope, 4, "envelope"),
-      num(s, e->phi_at, 2, "phi"));
+  char model[160];
+  /* seed 001: S/L <= BD_DESIGN_HK_MIN_S_OVER_L gives about the single-mass value */
+  if (e->s_over_l > 0.0)
+    snprintf(model, sizeof model, "an undamped two-axle body with pitch (S/L = %s)", num(s, e->s_over_l, 3, "S/L"));
+  else snprintf(model, sizeof model, "one undamped sprung mass");
+  snprintf(b, sizeof b,
+           "The design vehicle as %s of %s (κ = %s) at the highest design speed %s (α = %s); DAF of the "
+           "deflection for φ from 0 to %s. Envelope point: DAF = %s at φ = %s.",
+           model, qty(s, e->vehicle_mass, BD_Q_MASS, 1, "vehicle mass"), num(s, e->kappa, 4, "kappa"),
+           qty(s, e->speed, BD_Q_SPEED, 1, "speed"), num(s, e->alpha, 4, "alpha"),
+           num(s, BD_DESIGN_HK_PHI_MAX, 1, "phi"), num(s, e->envelope, 4, "envelope"), num(s, e->phi_at, 2, "phi"));
   bd_pdf_text(s->d, b);
   bd_plot p;
-  bd_plot_init(&p, "Sprung-mass DAF vs frequency ratio φ = f_v / f_1", "φ [-]", "DAF [-]");
+  bd_plot_init(&p, "Vehicle-model DAF vs frequency ratio φ = f_v / f_1", "φ [-]", "DAF [-]");
   bd_plot_series *a = bd_plot_add(&p, BD_PLOT_LINE, e->phi, e->daf, NULL, BD_DESIGN_HK_POINTS,
-                                  BD_COLOR_BLUE, "sprung mass, this α and κ");
+                                  BD_COLOR_BLUE, "this vehicle model, α and κ");
   if (a) a->width = 1.2;
   double px[1] = {e->phi_at}, py[1] = {e->envelope};
   bd_plot_series *pt =
@@ -1342,6 +1358,13 @@ static void blk_warnings(sheet *s) {
   const bd_design_result *r = s->r;
   char b[TXT];
   bd_pdf_heading(s->d, 2, "Warnings");
+  /* the design module marks its warnings among the assumptions */
+  for (size_t k = 0; k < r->n_assumptions && k < BD_DESIGN_MAX_ASSUMPTIONS; k++)
+    if (strncmp(r->assumption[k], "WARNING", 7) == 0) {
+      char w[BD_DESIGN_TEXT + 16];
+      snprintf(w, sizeof w, "(A%zu) %s", k + 1, r->assumption[k]);
+      bd_pdf_bullet(s->d, w);
+    }
   for (size_t k = 0; k < s->md->n_vehicles; k++)
     if (fabs(s->md->vehicles[k].initial_bounce) > 1.0) {
       snprintf(b, sizeof b,
