@@ -107,7 +107,8 @@ if(BUILD_TESTING)
   endif()
   add_test(NAME schema_examples COMMAND ${BD_PYTHON} ${CMAKE_SOURCE_DIR}/tests/check_schema.py)
   set_tests_properties(schema_examples PROPERTIES LABELS "cli")
-  # Every example is also a test input: frequency, simulate and design must succeed.
+  # Every example is also a test input: frequency, simulate and design (JSON and the PDF
+  # sheet) must succeed.
   file(GLOB BD_EXAMPLES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/examples/*.json)
   foreach(ex ${BD_EXAMPLES})
     get_filename_component(name ${ex} NAME_WE)
@@ -116,7 +117,8 @@ if(BUILD_TESTING)
     add_test(NAME example_simulate_${name}
       COMMAND bridgedyn simulate ${ex} --quiet --json ${CMAKE_BINARY_DIR}/examples-out/${name}.simulate.json)
     add_test(NAME example_design_${name}
-      COMMAND bridgedyn design ${ex} --quiet --json ${CMAKE_BINARY_DIR}/examples-out/${name}.design.json)
+      COMMAND bridgedyn design ${ex} --quiet --json ${CMAKE_BINARY_DIR}/examples-out/${name}.design.json
+              -o ${CMAKE_BINARY_DIR}/examples-out/${name}.pdf)
     set_tests_properties(example_frequency_${name} example_simulate_${name} example_design_${name}
       PROPERTIES LABELS "examples" TIMEOUT 300)
   endforeach()
