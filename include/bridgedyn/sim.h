@@ -88,6 +88,9 @@ bd_vbi_params bd_sim_vbi_params(const bd_model *md);
 /* The vehicles of the crossing at sweep speed v [m/s] into veh[BD_MAX_VEHICLES]. */
 size_t bd_sim_vehicles(const bd_model *md, double v, bd_vbi_vehicle *veh);
 
+/* Build road profile k of the model into *out (NULL for a smooth road). */
+bd_status bd_sim_road(const bd_model *md, size_t k, bd_road **out, bd_error *err);
+
 /* Build the model's road profiles (n = md->road.n_profiles, or 1); roads[k]
  * NULL for a smooth road.  Free with bd_sim_roads_free. */
 bd_status bd_sim_roads(const bd_model *md, bd_road **roads, size_t *n, bd_error *err);

@@ -212,16 +212,9 @@ static int write_history(const cli_options *o, const bd_model *md, const bd_mode
   char tmp[4200];
   hist_ctx c = {cli_tmp_open(o->csv_out, tmp, sizeof tmp, &err), md, 0, {0}, 0};
   if (!c.f) return cli_fail(&err);
-  bd_road *roads[1] = {NULL};
-  bd_model *one = malloc(sizeof *one);
-  bd_status st = one ? BD_OK : bd_error_set(&err, BD_ERR_NOMEM, "simulate", "out of memory");
-  size_t n = 0;
+  bd_road *road = NULL;
   bd_response *r = NULL;
-  if (st == BD_OK) {
-    *one = *md;
-    one->road.n_profiles = 1; /* profile 0 only */
-    st = bd_sim_roads(one, roads, &n, &err);
-  }
+  bd_status st = bd_sim_road(md, 0, &road, &err); /* the history is of profile 0 */
   bd_response_params rp = bd_sim_response_params(md);
   if (st == BD_OK)
     st = bd_response_alloc(m, &rp, md->analysis.output_section, md->analysis.n_output_sections,
@@ -231,11 +224,10 @@ static int write_history(const cli_options *o, const bd_model *md, const bd_mode
     size_t nv = bd_sim_vehicles(md, v, veh);
     bd_vbi_params vp = bd_sim_vbi_params(md);
     bd_vbi_result res;
-    st = bd_vbi_run(m, r, roads[0], veh, nv, &vp, hist_row, &c, &res, &err);
+    st = bd_vbi_run(m, r, road, veh, nv, &vp, hist_row, &c, &res, &err);
   }
   bd_response_free(r);
-  bd_sim_roads_free(roads, n);
-  free(one);
+  bd_road_free(road);
   return cli_tmp_commit(c.f, tmp, o->csv_out, st == BD_OK, &err);
 }
 

@@ -100,18 +100,23 @@ static int road_is_smooth(const bd_model *md) {
                        r->n_features == 0 && r->n_measured == 0);
 }
 
+bd_status bd_sim_road(const bd_model *md, size_t k, bd_road **out, bd_error *err) {
+  *out = NULL;
+  if (road_is_smooth(md)) return BD_OK;
+  bd_road_params p = bd_model_road_params(md);
+  return bd_road_build(&p, k, out, err);
+}
+
 bd_status bd_sim_roads(const bd_model *md, bd_road **roads, size_t *n, bd_error *err) {
   size_t np = md->road.n_profiles ? md->road.n_profiles : 1;
   *n = np;
   for (size_t k = 0; k < np; k++) roads[k] = NULL;
-  if (road_is_smooth(md)) return BD_OK;
-  bd_road_params p = bd_model_road_params(md);
   bd_status st = BD_OK;
 #pragma omp parallel for schedule(dynamic)
   for (long k = 0; k < (long)np; k++) {
     bd_error e;
     bd_error_init(&e);
-    if (bd_road_build(&p, (size_t)k, &roads[k], &e) != BD_OK) {
+    if (bd_sim_road(md, (size_t)k, &roads[k], &e) != BD_OK) {
 #pragma omp critical
       {
         if (st == BD_OK) {

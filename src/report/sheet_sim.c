@@ -30,20 +30,7 @@ bd_report_simulation *bd_report_simulation_alloc(void) {
 
 void bd_report_simulation_free(bd_report_simulation *s) { free(s); }
 
-static bd_modes_params modes_params(const bd_model *md) {
-  bd_modes_params p = bd_modes_params_default();
-  if (md->analysis.n_modes) p.n_modes = md->analysis.n_modes;
-  if (md->analysis.elements_per_span) p.elements_per_span = md->analysis.elements_per_span;
-  p.method = (bd_modes_method)md->analysis.modes_method;
-  return p;
-}
 
-static bd_response_params response_params(const bd_model *md) {
-  bd_response_params p = bd_response_params_default();
-  if (md->analysis.sections_per_span) p.sections_per_span = md->analysis.sections_per_span;
-  if (md->analysis.elements_per_span) p.elements_per_span = md->analysis.elements_per_span;
-  return p;
-}
 
 typedef struct {
   bd_report_simulation *out;
@@ -99,22 +86,15 @@ static void sweep_stats(const bd_model *md, const bd_sim_speed *r, bd_report_sim
 /* The crossing at speed v, profile 0, recorded at x. */
 static bd_status history(const bd_model *md, const bd_modes *m, double v, double x,
                          bd_report_simulation *o, bd_error *err) {
-  bd_model *one = malloc(sizeof *one);
   hist_ctx c = {o, 0, 1, 0, 0, calloc(BD_REPORT_HIST_MAX * BD_VBI_MAX_CONTACTS, sizeof(double))};
-  bd_status st =
-      (one && c.xc) ? BD_OK : bd_error_set(err, BD_ERR_NOMEM, "bd_report_simulate", "out of memory");
-  bd_road *roads[1] = {NULL};
-  size_t n_roads = 0;
+  bd_status st = c.xc ? BD_OK : bd_error_set(err, BD_ERR_NOMEM, "bd_report_simulate", "out of memory");
+  bd_road *road = NULL;
   bd_response *resp = NULL;
   bd_influence *il = NULL;
   bd_vbi_result res;
   memset(&res, 0, sizeof res);
-  if (st == BD_OK) {
-    *one = *md;
-    one->road.n_profiles = 1;
-    st = bd_sim_roads(one, roads, &n_roads, err);
-  }
-  bd_response_params rp = response_params(md);
+  if (st == BD_OK) st = bd_sim_road(md, 0, &road, err); /* the history is of profile 0 */
+  bd_response_params rp = bd_sim_response_params(md);
   if (st == BD_OK) st = bd_response_alloc(m, &rp, &x, 1, &resp, err);
   if (st == BD_OK) {
     c.section = bd_response_find(resp, x);
@@ -124,7 +104,7 @@ static bd_status history(const bd_model *md, const bd_modes *m, double v, double
     bd_vbi_params vp = bd_sim_vbi_params(md);
     vp.convergence_check = 0;
     o->n_hist = 0;
-    st = bd_vbi_run(m, resp, roads[0], veh, nv, &vp, on_step, &c, &res, err);
+    st = bd_vbi_run(m, resp, road, veh, nv, &vp, on_step, &c, &res, err);
   }
   if (st == BD_OK)
     st = bd_influence_alloc(&md->bridge, BD_RESP_DEFLECTION, &o->x_section, 1,
@@ -140,9 +120,8 @@ static bd_status history(const bd_model *md, const bd_modes *m, double v, double
   }
   bd_influence_free(il);
   bd_response_free(resp);
-  bd_sim_roads_free(roads, n_roads);
+  bd_road_free(road);
   free(c.xc);
-  free(one);
   return st;
 }
 
@@ -151,7 +130,7 @@ bd_status bd_report_simulate(const bd_model *md, const bd_design_result *res, in
   if (!md || !out || md->speeds.n == 0)
     return bd_error_set(err, BD_ERR_INTERNAL, "bd_report_simulate", "no model or no speeds");
   memset(out, 0, sizeof *out);
-  bd_modes_params mp = modes_params(md);
+  bd_modes_params mp = bd_sim_modes_params(md);
   bd_modes *m = NULL;
   bd_status st = bd_modes_solve(&md->bridge, &mp, &m, err);
   bd_sim_speed *r = st == BD_OK ? calloc(md->speeds.n, sizeof *r) : NULL;
@@ -160,7 +139,7 @@ bd_status bd_report_simulate(const bd_model *md, const bd_design_result *res, in
   if (st == BD_OK) {
     bd_sim_options so = bd_sim_options_default();
     so.threads = threads;
-    so.response = response_params(md);
+    so.response = bd_sim_response_params(md);
     st = bd_sim_run(md, m, &so, r, &sum, err);
   }
   if (st == BD_OK) {
