@@ -114,6 +114,10 @@ void bd_plausibility_sweep(const bd_sim_speed *res, size_t n, const bd_sim_summa
  * summary, simulate.h): a dt/2 or 2n-modes rerun changing the moment DAF by
  * more than BD_SIM_CONVERGENCE_LIMIT.  sum NULL: nothing. */
 void bd_plausibility_convergence(const bd_sim_summary *sum, bd_warnings *ws);
+/* What to change when the dt/2 check fails: the setting that sets the run's
+ * step, "raise analysis.steps_per_crossing" (sum->convergence_per_crossing)
+ * or "reduce analysis.dt" (a static string; the warning and the CLI line). */
+const char *bd_plausibility_dt_advice(const bd_sim_summary *sum);
 
 /* A DAF beyond the largest code factor `code_max` (0: none known) and beyond
  * BD_PLAUS_DAF_MAX; `what` names it ("characteristic moment DAF"). */

@@ -67,6 +67,8 @@ typedef struct {
   size_t i_characteristic;    /* index of the largest characteristic moment DAF */
   /* convergence check at the critical speed, profile 0 (dt vs dt/2) */
   int convergence_checked;
+  int convergence_per_crossing; /* 1: the step is the crossing time / analysis.steps_per_crossing
+                                   alone (constant forces on a deck: analysis.dt does not apply) */
   double convergence_dt;      /* [s] */
   double convergence_daf;     /* moment DAF with dt/2 */
   double convergence_change;  /* relative change of the moment DAF [-] */

@@ -179,12 +179,20 @@ void bd_plausibility_sweep(const bd_sim_speed *res, size_t n, const bd_sim_summa
   bd_plausibility_convergence(sum, ws);
 }
 
+/* The constant forces on a deck take their step from steps_per_crossing
+ * only (deck_mf.h): advising analysis.dt there would change nothing. */
+const char *bd_plausibility_dt_advice(const bd_sim_summary *sum) {
+  return sum && sum->convergence_per_crossing ? "raise analysis.steps_per_crossing"
+                                              : "reduce analysis.dt";
+}
+
 void bd_plausibility_convergence(const bd_sim_summary *sum, bd_warnings *ws) {
   if (sum && sum->convergence_checked && sum->convergence_change > BD_SIM_CONVERGENCE_LIMIT) {
     bd_warning *w = add(ws, "convergence_dt", BD_WARN_WARNING, "simulation",
                         "the moment DAF changes by %.2f%% with half the time step (limit %.1f%%): "
-                        "not converged in the time step; reduce analysis.dt",
-                        100.0 * sum->convergence_change, 100.0 * BD_SIM_CONVERGENCE_LIMIT);
+                        "not converged in the time step; %s",
+                        100.0 * sum->convergence_change, 100.0 * BD_SIM_CONVERGENCE_LIMIT,
+                        bd_plausibility_dt_advice(sum));
     param(w, "change", sum->convergence_change, "1");
     param(w, "limit", BD_SIM_CONVERGENCE_LIMIT, "1");
     param(w, "dt", sum->convergence_dt, "s");

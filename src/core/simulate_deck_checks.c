@@ -58,6 +58,7 @@ bd_status bd_simulate_deck_mf_checks(const bd_model *md, const bd_deck_modes *d,
   bd_status st = mf_once(d, s, pts, np, v, &p2, crit->speed, &res, err);
   if (st != BD_OK) return st;
   bd_simulate_deck_record_dt(sum, res.dt, crit->moment.daf, crit->daf, res.moment.daf, res.daf);
+  sum->convergence_per_crossing = 1; /* deck_mf.h: the step is set by the steps alone */
   size_t n = bd_deck_modes_count(d), n2 = bd_simulate_deck_check_modes(n);
   if (n2 <= n) return BD_OK;
   bd_modes_params mp = bd_sim_modes_params(md);
