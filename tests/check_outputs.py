@@ -92,6 +92,19 @@ def check_deck(name, doc):
                s["max"]["daf_moment"] == g["daf_at_governing_point"] and
                s["max"]["daf_moment"] == max(r["daf_moment"] for r in res),
                f"{name}: the governing point and its DAmF agree with simulate's max")
+        report(d["members"]["daf_reaction"] == s["max"]["daf_reaction"] and
+               d["members"]["speed_reaction"] == s["max"]["speed_reaction"],
+               f"{name}: design's reaction DAF is simulate's largest")
+    if s:
+        rx = [x for r in s["results"] for x in r["reactions"]]
+        report(len(rx) > 0 and all(abs(x["daf"] * x["static_max"] - x["dynamic_max"]) <=
+                                   1e-12 * abs(x["dynamic_max"]) and
+                                   x["static_min"] <= x["static_max"] for x in rx) and
+               all(r["daf_reaction"] == r["reactions"][[x["support"] for x in r["reactions"]]
+                                                      .index(r["support_static_reaction"])]["daf"]
+                   for r in s["results"]) and
+               s["max"]["daf_reaction"] == max(r["daf_reaction"] for r in s["results"]),
+               f"{name}: the support reactions, their DAFs and the largest")
 
 for name in examples + decks:
     doc = {}

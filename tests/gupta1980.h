@@ -1,6 +1,6 @@
 /* tests/gupta1980.h - fixtures of the [GuptaTraillNash1980] example shared
- * by the tests: the HS20-44 friction vehicle, the entry ramp road and
- * model B.  Header-only
+ * by the tests: the HS20-44 friction vehicle, the entry ramp road,
+ * model B and model C.  Header-only
  * (static inline), each test program includes what it uses.
  */
 #ifndef BD_TEST_GUPTA1980_H
@@ -60,6 +60,17 @@ static inline bd_bridge gupta_model_b(void) {
   b.width = 9.144;
   b.GJ[0] = 1.353e9;
   b.polar_inertia[0] = 4.144e4;
+  return b;
+}
+
+/* Model C: the orthotropic plate 18.288 x 9.144 m (Dx, Dy, D1 = 0, Dxy,
+ * mass per area), Dy and Dxy times `stiff` (1: the paper's); its bending
+ * beam is EI = Dx b, m = rho b (model A of the plate). */
+static inline bd_bridge gupta_model_c(double stiff) {
+  bd_bridge b = bd_bridge_simple(18.288, 2.2095e8 * 9.144, 660.21 * 9.144, 0.02);
+  b.type = BD_DECK_PLATE;
+  b.width = 9.144;
+  b.plate = (bd_plate_props){2.2095e8, 1.242e7 * stiff, 0.0, 2.6193e7 * stiff, 660.21};
   return b;
 }
 

@@ -28,6 +28,7 @@
 
 #include "bridgedyn/deck_mf.h"
 #include "bridgedyn/moving_force.h"
+#include "gupta1980.h"
 #include "harness.h"
 
 #define NP 41
@@ -124,16 +125,8 @@ static void test_axis_is_beam(void) {
   bd_modes_free(m);
 }
 
-static bd_bridge gupta_plate(double stiff) {
-  bd_bridge b = bd_bridge_simple(18.288, 2.2095e8 * 9.144, 660.21 * 9.144, 0.02);
-  b.type = BD_DECK_PLATE;
-  b.width = 9.144;
-  b.plate = (bd_plate_props){2.2095e8, 1.242e7 * stiff, 0.0, 2.6193e7 * stiff, 660.21};
-  return b;
-}
-
 static void test_mirror(void) {
-  bd_bridge b = gupta_plate(1.0);
+  bd_bridge b = gupta_model_c(1.0);
   bd_deck_vehicle vp = gupta_vehicle(1.53, 1.8), vm = gupta_vehicle(-1.53, 1.8);
   bd_deck_mf_result rp, rm;
   if (deck_daf(&b, &vp, 3.0, 12.0, 10, 100, &rp, NULL) &&
@@ -151,7 +144,7 @@ static void test_mirror(void) {
 }
 
 static void test_plate_convergence(void) {
-  bd_bridge b = gupta_plate(1.0);
+  bd_bridge b = gupta_model_c(1.0);
   bd_deck_vehicle v = gupta_vehicle(1.53, 1.8);
   bd_deck_mf_result r;
   double s100 = 0, s200 = 0, s400 = 0;
@@ -164,7 +157,7 @@ static void test_plate_convergence(void) {
 }
 
 static void test_stiff_plate_is_beam(void) {
-  bd_bridge p = gupta_plate(1e4), beam = bd_bridge_simple(18.288, 2.2095e8 * 9.144, 660.21 * 9.144, 0.02);
+  bd_bridge p = gupta_model_c(1e4), beam = bd_bridge_simple(18.288, 2.2095e8 * 9.144, 660.21 * 9.144, 0.02);
   bd_bridge bt = beam;
   bt.type = BD_DECK_BEAM_TORSION;
   bt.width = 9.144;
@@ -187,7 +180,7 @@ static void test_stiff_plate_is_beam(void) {
 }
 
 static void test_crawl_moment(void) {
-  bd_bridge b = gupta_plate(1.0);
+  bd_bridge b = gupta_model_c(1.0);
   bd_deck_vehicle v = gupta_vehicle(1.53, 1.8);
   bd_deck_mf_result r;
   if (deck_daf(&b, &v, 1.53 + 0.9, 0.05, 10, 200, &r, NULL)) {

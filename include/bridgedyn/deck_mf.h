@@ -15,6 +15,8 @@
  * DAmF: max over time of w at the point of the largest static deflection,
  * divided by that static maximum; FDAmF: max over time and points / the
  * static maximum anywhere (README "DAF definitions", with (x, y) points).
+ * Support reactions: deck_reaction.h, recorded the same way; their DAF is
+ * the largest dynamic over the largest static reaction of each support.
  * Static maxima, tables and shapes at the points: deck_resp.h.
  */
 #ifndef BRIDGEDYN_DECK_MF_H
@@ -55,7 +57,13 @@ typedef struct {
   double fdaf;         /* FDAmF [-] */
   bd_deck_daf moment;  /* the moment's DAmF and FDAmF against its exact static maxima
                           (deck_resp.h) with p.moments, else zero */
+  size_t n_reactions;  /* supports with a reaction (deck_reaction.h) */
+  bd_deck_reaction reaction[BD_DECK_MAX_SUPPORTS]; /* each support's, left to right */
+  size_t reaction_governing; /* the support of the reaction DAF (bd_deck_reaction_governing) */
 } bd_deck_mf_result;
+
+/* The reaction DAF of a result: its governing support's (0 without supports). */
+double bd_deck_mf_reaction_daf(const bd_deck_mf_result *r);
 
 /* The crossing set-up shared by every speed: the modes, the influence
  * surfaces tabulated for the time loop, the static maximum of every point.
@@ -76,6 +84,11 @@ double bd_deck_mf_static_max(const bd_deck_mf *mf, size_t i);
  * its own). */
 bd_status bd_deck_mf_run(const bd_deck_mf *mf, double speed, bd_deck_mf_result *out,
                          bd_error *err);
+/* The same crossing with hist (NULL: none, bd_deck_mf_run) called at every step, the initial
+ * instant included, with the governing points' deflection and moment (the
+ * moment 0 without p.moments), the reactions and the axle forces. */
+bd_status bd_deck_mf_history(const bd_deck_mf *mf, double speed, bd_deck_history_fn hist,
+                             void *ctx, bd_deck_mf_result *out, bd_error *err);
 
 #ifdef __cplusplus
 }

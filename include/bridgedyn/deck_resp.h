@@ -22,6 +22,11 @@
  * over time of R at the point of the largest static R / that static maximum;
  * FDAmF = max over time and points / the static maximum anywhere.
  *
+ * Support reactions: the total reaction of every support line
+ * (deck_reaction.h), static + dynamic correction as the effects, recorded
+ * at every instant with its extremes over time; DAF = the largest dynamic
+ * reaction / the largest static reaction of the same support.
+ *
  * Ownership: bd_deck_resp_alloc allocates; bd_deck_resp_free (NULL-safe); d
  * and s must outlive it.  Recording is not thread-safe (one object per
  * thread); the rest is read-only.  No allocation after alloc.
@@ -32,6 +37,7 @@
 #include <stddef.h>
 
 #include "bridgedyn/deck_modes.h"
+#include "bridgedyn/deck_reaction.h"
 #include "bridgedyn/deck_static.h"
 #include "bridgedyn/error.h"
 
@@ -71,7 +77,38 @@ typedef struct {
   double fdaf;          /* FDAmF [-] */
 } bd_deck_daf;
 
+/* The reaction of one support line over a crossing [N], positive upward. */
+typedef struct {
+  size_t support;      /* support index (0: the left end) */
+  double x;            /* its position [m] */
+  double static_max;   /* largest static reaction */
+  double static_min;   /* smallest static reaction (< 0: uplift) */
+  double dynamic_max;  /* largest over time */
+  double dynamic_min;  /* smallest over time */
+  double daf;          /* dynamic_max / static_max [-]; 0 when static_max <= 0 */
+} bd_deck_reaction;
+
+#define BD_DECK_MAX_SUPPORTS (BD_MAX_SPANS + 1)
+
+/* The support whose largest static reaction is the largest (the first of
+ * equal ones, within 1e-9 relative: the two ends of a span under a vehicle
+ * differ by rounding): the reaction DAF of a crossing (the beam's rule). */
+size_t bd_deck_reaction_governing(const bd_deck_reaction *r, size_t n);
+
 typedef struct bd_deck_resp bd_deck_resp;
+
+/* One instant of a crossing's time history (`simulate --csv` on a deck). */
+typedef struct {
+  double t;                 /* [s] from the front axle's entry */
+  double x_front;           /* front-axle position [m] */
+  double deflection;        /* at the deflection's governing point [m] */
+  double moment;            /* at the moment's governing point [N m] (plate: [N m/m]) */
+  size_t n_reactions;       /* bd_deck_reactions_count */
+  const double *reaction;   /* [n_reactions] support reactions [N], positive upward */
+  size_t n_axles;
+  const double *axle_force; /* [n_axles] [N] (constant forces; NULL with interaction) */
+} bd_deck_history_row;
+typedef void (*bd_deck_history_fn)(void *ctx, const bd_deck_history_row *row);
 
 /* s built on the same points and bd_deck_vehicle_lines(v), with moments
  * (deck_static_params.moments) when `moments`; table_points >= 2;
@@ -111,6 +148,16 @@ void bd_deck_resp_modal_forces(const bd_deck_resp *r, size_t n, const double *x,
  * vbi_deck.h, whose wheels carry different loads). */
 void bd_deck_resp_modal_forces_lines(const bd_deck_resp *r, size_t n, const double *x,
                                      const double *F, double *phi, double *f);
+
+/* The reactions' set-up (supports, influence lines, modal reactions). */
+const bd_deck_reactions *bd_deck_resp_reactions(const bd_deck_resp *r);
+/* The reactions over the recording into out[bd_deck_reactions_count]
+ * (at most BD_DECK_MAX_SUPPORTS); returns their number. */
+size_t bd_deck_resp_reaction_extremes(const bd_deck_resp *r, bd_deck_reaction *out);
+/* The last recorded instant: effect e at its governing point
+ * (bd_deck_resp_governing), and the reactions [N] (count entries). */
+double bd_deck_resp_current(const bd_deck_resp *r, bd_deck_effect e);
+const double *bd_deck_resp_current_reactions(const bd_deck_resp *r);
 
 /* Start a recording (maxima cleared). */
 void bd_deck_resp_reset(bd_deck_resp *r);

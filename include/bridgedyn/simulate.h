@@ -88,6 +88,7 @@ typedef struct {
   size_t n_speeds;
   size_t i_max;                /* speed index of the largest DAmF (the first of equal ones) */
   size_t i_moment;             /* of the largest moment DAmF (the first of equal ones) */
+  size_t i_reaction;           /* of the largest reaction DAF (the first of equal ones) */
   bd_sim_summary summary;      /* i_critical = i_max and the checks there (below) */
 } bd_simulate_deck_result;
 
@@ -118,6 +119,9 @@ typedef struct {
   double speed;                  /* [m/s] */
   bd_vbi_deck_result first;      /* road profile 0 (vbi_deck.h) */
   bd_stats daf_deflection, daf_moment; /* DAmF over the profiles [-] */
+  size_t n_reactions;            /* profile 0's support reactions (deck_resp.h) */
+  bd_deck_reaction reaction[BD_DECK_MAX_SUPPORTS];
+  size_t reaction_governing;     /* the support of the reaction DAF (bd_deck_reaction_governing) */
   size_t contact_losses;         /* over every profile */
 } bd_simulate_deck_vbi_speed;
 
@@ -132,6 +136,7 @@ typedef struct {
   size_t n_speeds;
   size_t i_max;                  /* speed index of the largest mean moment DAmF (the first) */
   size_t i_characteristic;       /* of the largest characteristic moment DAmF (the first) */
+  size_t i_reaction;             /* of the largest reaction DAF, profile 0 (the first) */
   bd_sim_summary summary;        /* i_critical (largest mean deflection DAmF) and the
                                     checks there (below); the other indices unused */
 } bd_simulate_deck_vbi_result;

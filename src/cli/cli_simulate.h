@@ -15,6 +15,9 @@ void cli_print_simulate_interaction(const bd_model *md, const bd_job_simulate_re
 void cli_print_simulate_deck(const bd_model *md, const bd_job_simulate_result *r);
 /* The same with interaction (cmd_simulate_deck_vbi.c). */
 void cli_print_simulate_deck_vbi(const bd_model *md, const bd_job_simulate_result *r);
+/* The line of a deck sweep's largest reaction DAF (cmd_simulate_deck.c): g
+ * at speed [m/s]. */
+void cli_print_deck_reaction(const bd_deck_reaction *g, double speed);
 
 /* The lines of the convergence checks of a sweep's summary (dt/2, twice the
  * modes; the beam's and the decks', simulate.h), with a warning above

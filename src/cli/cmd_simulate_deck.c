@@ -2,7 +2,7 @@
  * (bridge.type beam_torsion or plate; cli_simulate.h): per speed the DAmF at
  * the point of the largest static deflection and the FDAmF, in the
  * project's display units (the speed also in m/s, as the input gives it); the
- * largest DAmF of the moment. */
+ * largest DAmF of the moment and the largest reaction DAF. */
 #include <stdio.h>
 
 #include "cli.h"
@@ -35,6 +35,14 @@ void cli_print_simulate_deck(const bd_model *md, const bd_job_simulate_result *r
          md->bridge.type == BD_DECK_PLATE ? "Mx per unit width" : "section moment",
          cli_q(pt[d->result[km].moment.point_static].x, BD_Q_LENGTH, 3),
          cli_q(pt[d->result[km].moment.point_static].y, BD_Q_LENGTH, 3));
+  const bd_deck_mf_result *xr = &d->result[d->i_reaction];
+  if (xr->n_reactions) cli_print_deck_reaction(&xr->reaction[xr->reaction_governing], xr->speed);
   cli_print_convergence(&d->summary);
+}
+
+void cli_print_deck_reaction(const bd_deck_reaction *g, double speed) {
+  printf("Largest reaction DAF %.4f at %.3f m/s (%s; support %zu at x = %s, static %s, dynamic %s)\n",
+         g->daf, speed, cli_q(speed, BD_Q_SPEED, 2), g->support, cli_q(g->x, BD_Q_LENGTH, 3),
+         cli_q(g->static_max, BD_Q_FORCE, 1), cli_q(g->dynamic_max, BD_Q_FORCE, 1));
 }
 

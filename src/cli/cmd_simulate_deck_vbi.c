@@ -44,5 +44,7 @@ void cli_print_simulate_deck_vbi(const bd_model *md, const bd_job_simulate_resul
            c->k, c->characteristic, d->result[d->i_characteristic].speed,
            cli_q(d->result[d->i_characteristic].speed, BD_Q_SPEED, 2));
   }
+  const bd_simulate_deck_vbi_speed *xr = &d->result[d->i_reaction];
+  if (xr->n_reactions) cli_print_deck_reaction(&xr->reaction[xr->reaction_governing], xr->speed);
   cli_print_convergence(&d->summary);
 }

@@ -9,7 +9,9 @@
  * The step k puts the front axle at end k / steps whatever the speed, so the
  * modal forces and the static part minus its modal share are computed once
  * per set-up; a crossing is then the modal recursion and one product of the
- * point shapes with q per step.  No allocation in the time loop.
+ * point shapes with q per step.  The support reactions the same way
+ * (deck_reaction.h): their static parts minus the modal share per step,
+ * plus the modal reactions times q.  No allocation in the time loop.
  */
 #include "bridgedyn/deck_mf.h"
 
@@ -36,6 +38,8 @@ struct bd_deck_mf {
   double *fk;     /* [k * n_modes + i] modal forces at step k */
   double *sk;     /* [k * n_points + r] static deflection minus sum_i phi_i f_i / omega_i^2 */
   double *sm;     /* the same of the moment (p.moments), else NULL */
+  double *sr;     /* [k * n_reactions + s] static reaction minus sum_i r_is f_i / omega_i^2 */
+  size_t n_reactions;
 };
 
 void bd_deck_mf_free(bd_deck_mf *mf) {
@@ -44,6 +48,7 @@ void bd_deck_mf_free(bd_deck_mf *mf) {
   free(mf->fk);
   free(mf->sk);
   free(mf->sm);
+  free(mf->sr);
   free(mf);
 }
 
@@ -76,8 +81,11 @@ static bd_status histories(bd_deck_mf *mf, bd_error *err) {
   mf->fk = malloc((ns + 1) * (nm ? nm : 1) * sizeof *mf->fk);
   mf->sk = malloc((ns + 1) * np * sizeof *mf->sk);
   if (mf->p.moments) mf->sm = malloc((ns + 1) * np * sizeof *mf->sm);
+  const bd_deck_reactions *rx = bd_deck_resp_reactions(mf->resp);
+  size_t nr = mf->n_reactions = bd_deck_reactions_count(rx);
+  mf->sr = malloc((ns + 1) * (nr ? nr : 1) * sizeof *mf->sr);
   double *phi = malloc((nm ? nm : 1) * sizeof *phi);
-  if (!mf->fk || !mf->sk || !phi || (mf->p.moments && !mf->sm)) {
+  if (!mf->fk || !mf->sk || !mf->sr || !phi || (mf->p.moments && !mf->sm)) {
     free(phi);
     return bd_error_set(err, BD_ERR_NOMEM, "bd_deck_mf_alloc", "histories of %zu steps", ns);
   }
@@ -89,6 +97,13 @@ static bd_status histories(bd_deck_mf *mf, bd_error *err) {
     for (size_t r = 0; r < np; r++) {
       mf->sk[k * np + r] = static_part(mf, BD_DECK_DEFLECTION, r, x, f);
       if (mf->sm) mf->sm[k * np + r] = static_part(mf, BD_DECK_MOMENT, r, x, f);
+    }
+    for (size_t s = 0; s < nr; s++) {
+      double R = bd_deck_reactions_static(rx, s, mf->v.n_axles, x, mf->v.load);
+      const double *rs = bd_deck_reactions_modal(rx, s);
+      for (size_t i = 0; i < nm; i++) R -= rs[i] * f[i] / bd_deck_modes_omega(mf->d, i) /
+                                           bd_deck_modes_omega(mf->d, i);
+      mf->sr[k * nr + s] = R;
     }
   }
   free(phi);
@@ -130,25 +145,91 @@ static void effect_start(const bd_deck_mf *mf, bd_deck_effect e, bd_deck_daf *o)
 
 /* One step of effect e: s its static part at the step (minus the modal
  * share), q the modal coordinates; the maxima over time in o. */
-static void effect_step(const bd_deck_mf *mf, bd_deck_effect e, const double *s, const double *q,
-                        bd_deck_daf *o) {
+static double effect_step(const bd_deck_mf *mf, bd_deck_effect e, const double *s,
+                          const double *q, bd_deck_daf *o) {
+  double at = 0.0;
   for (size_t r = 0; r < mf->n_points; r++) {
     double tot = s[r];
     const double *ph = bd_deck_resp_shape(mf->resp, e, r);
     for (size_t i = 0; i < mf->n_modes; i++) tot += ph[i] * q[i];
-    if (r == o->point_static && tot > o->dynamic_at) o->dynamic_at = tot;
+    if (r == o->point_static) {
+      at = tot;
+      if (tot > o->dynamic_at) o->dynamic_at = tot;
+    }
     if (tot > o->dynamic_max) {
       o->dynamic_max = tot;
       o->point_dynamic = r;
     }
   }
+  return at;
+}
+
+/* The reactions of one step into R (s their static parts at the step), the
+ * extremes over time in out. */
+static void reaction_step(const bd_deck_mf *mf, const double *s, const double *q, double *R,
+                          bd_deck_mf_result *out) {
+  const bd_deck_reactions *rx = bd_deck_resp_reactions(mf->resp);
+  for (size_t k = 0; k < mf->n_reactions; k++) {
+    const double *rk = bd_deck_reactions_modal(rx, k);
+    R[k] = s[k];
+    for (size_t i = 0; i < mf->n_modes; i++) R[k] += rk[i] * q[i];
+    bd_deck_reaction *o = &out->reaction[k];
+    o->dynamic_max = fmax(o->dynamic_max, R[k]);
+    o->dynamic_min = fmin(o->dynamic_min, R[k]);
+  }
+}
+
+/* The reactions' extremes between steps k - 1 and k, where an axle passes a
+ * support (bd_deck_reactions_between); qd[2][nm]: the dynamic corrections
+ * q - f / omega^2 of the last step in qd[(k - 1) % 2], this one's written to
+ * qd[k % 2]. */
+static void reaction_between(const bd_deck_mf *mf, size_t k, const double *q, double *qd,
+                             bd_deck_mf_result *out) {
+  size_t nm = mf->n_modes, nr = mf->n_reactions;
+  double *now = qd + (k % 2) * nm, *prev = qd + ((k - 1) % 2) * nm;
+  for (size_t i = 0; i < nm; i++) {
+    double om = bd_deck_modes_omega(mf->d, i);
+    now[i] = q[i] - mf->fk[k * nm + i] / (om * om);
+  }
+  double end = mf->L + bd_deck_vehicle_length(&mf->v), x0[BD_DECK_MAX_AXLES],
+         x1[BD_DECK_MAX_AXLES], mx[BD_DECK_MAX_SUPPORTS], mn[BD_DECK_MAX_SUPPORTS];
+  axle_positions(mf, end * (double)(k - 1) / (double)mf->p.steps_per_crossing, x0);
+  axle_positions(mf, end * (double)k / (double)mf->p.steps_per_crossing, x1);
+  for (size_t s = 0; s < nr; s++) {
+    mx[s] = out->reaction[s].dynamic_max;
+    mn[s] = out->reaction[s].dynamic_min;
+  }
+  bd_deck_reactions_between(bd_deck_resp_reactions(mf->resp), mf->v.n_axles, x0, x1, mf->v.load,
+                            mf->v.load, prev, now, mx, mn);
+  for (size_t s = 0; s < nr; s++) {
+    out->reaction[s].dynamic_max = mx[s];
+    out->reaction[s].dynamic_min = mn[s];
+  }
+}
+
+/* The row of step k for a history. */
+static void history_row(const bd_deck_mf *mf, size_t k, double dt, double w, double M,
+                        const double *R, bd_deck_history_fn hist, void *ctx) {
+  double end = mf->L + bd_deck_vehicle_length(&mf->v);
+  bd_deck_history_row row = {(double)k * dt, end * (double)k / (double)mf->p.steps_per_crossing,
+                             w, M, mf->n_reactions, R, mf->v.n_axles, mf->v.load};
+  hist(ctx, &row);
 }
 
 /* The crossing's time loop: the modal recursion with coefficients c, the
  * effects recorded at every step. */
-static void crossing(const bd_deck_mf *mf, const bd_sdof_coef *c, double *q, double *qd,
-                     bd_deck_daf *defl, bd_deck_daf *mom) {
-  size_t nm = mf->n_modes, np = mf->n_points;
+static void crossing(const bd_deck_mf *mf, const bd_sdof_coef *c, double dt, double *q,
+                     double *qd, bd_deck_daf *defl, bd_deck_mf_result *out,
+                     bd_deck_history_fn hist, void *ctx) {
+  size_t nm = mf->n_modes, np = mf->n_points, nr = mf->n_reactions;
+  double R[BD_DECK_MAX_SUPPORTS], qdr[2 * BD_MAX_MODES];
+  for (size_t i = 0; i < nm; i++) /* at rest: q = 0 */
+    qdr[i] = -mf->fk[i] / (bd_deck_modes_omega(mf->d, i) * bd_deck_modes_omega(mf->d, i));
+  if (hist) { /* the initial instant: at rest, the vehicle entering */
+    for (size_t k = 0; k < nr; k++) R[k] = mf->sr[k];
+    history_row(mf, 0, dt, mf->sk[defl->point_static],
+                mf->sm ? mf->sm[out->moment.point_static] : 0.0, R, hist, ctx);
+  }
   for (size_t k = 1; k <= mf->p.steps_per_crossing; k++) {
     const double *fa = mf->fk + (k - 1) * nm, *fb = mf->fk + k * nm;
     for (size_t i = 0; i < nm; i++) {
@@ -157,13 +238,40 @@ static void crossing(const bd_deck_mf *mf, const bd_sdof_coef *c, double *q, dou
       qd[i] = ci->a2 * q[i] + ci->b2 * qd[i] + ci->c2 * fa[i] + ci->d2 * fb[i];
       q[i] = q1;
     }
-    effect_step(mf, BD_DECK_DEFLECTION, mf->sk + k * np, q, defl);
-    if (mf->sm) effect_step(mf, BD_DECK_MOMENT, mf->sm + k * np, q, mom);
+    double w = effect_step(mf, BD_DECK_DEFLECTION, mf->sk + k * np, q, defl), M = 0.0;
+    if (mf->sm) M = effect_step(mf, BD_DECK_MOMENT, mf->sm + k * np, q, &out->moment);
+    reaction_step(mf, mf->sr + k * nr, q, R, out);
+    reaction_between(mf, k, q, qdr, out);
+    if (hist) history_row(mf, k, dt, w, M, R, hist, ctx);
+  }
+}
+
+/* The reactions' static extremes, their dynamic ones cleared. */
+static void reactions_start(const bd_deck_mf *mf, bd_deck_mf_result *out) {
+  bd_deck_reaction all[BD_DECK_MAX_SUPPORTS];
+  out->n_reactions = bd_deck_resp_reaction_extremes(mf->resp, all); /* nothing recorded: 0 */
+  for (size_t k = 0; k < out->n_reactions; k++) {
+    out->reaction[k] = all[k];
+    out->reaction[k].dynamic_max = -HUGE_VAL;
+    out->reaction[k].dynamic_min = HUGE_VAL;
+  }
+  out->reaction_governing = bd_deck_reaction_governing(all, out->n_reactions);
+}
+
+static void reactions_end(bd_deck_mf_result *out) {
+  for (size_t k = 0; k < out->n_reactions; k++) {
+    bd_deck_reaction *o = &out->reaction[k];
+    o->daf = o->static_max > 0.0 ? o->dynamic_max / o->static_max : 0.0;
   }
 }
 
 bd_status bd_deck_mf_run(const bd_deck_mf *mf, double speed, bd_deck_mf_result *out,
                          bd_error *err) {
+  return bd_deck_mf_history(mf, speed, NULL, NULL, out, err);
+}
+
+bd_status bd_deck_mf_history(const bd_deck_mf *mf, double speed, bd_deck_history_fn hist,
+                             void *ctx, bd_deck_mf_result *out, bd_error *err) {
   memset(out, 0, sizeof *out);
   if (!(speed > 0.0)) return bd_error_set(err, BD_ERR_INTERNAL, "bd_deck_mf_run", "speed <= 0");
   size_t nm = mf->n_modes;
@@ -177,7 +285,9 @@ bd_status bd_deck_mf_run(const bd_deck_mf *mf, double speed, bd_deck_mf_result *
   bd_deck_daf defl;
   effect_start(mf, BD_DECK_DEFLECTION, &defl);
   if (mf->sm) effect_start(mf, BD_DECK_MOMENT, &out->moment);
-  if (st == BD_OK) crossing(mf, c, buf, buf + nm, &defl, &out->moment);
+  reactions_start(mf, out);
+  if (st == BD_OK) crossing(mf, c, dt, buf, buf + nm, &defl, out, hist, ctx);
+  reactions_end(out);
   free(buf);
   free(c);
   if (st != BD_OK) return st;
@@ -199,4 +309,8 @@ bd_status bd_deck_mf_run(const bd_deck_mf *mf, double speed, bd_deck_mf_result *
     out->moment.fdaf = out->moment.dynamic_max / out->moment.static_max;
   }
   return BD_OK;
+}
+
+double bd_deck_mf_reaction_daf(const bd_deck_mf_result *r) {
+  return r->n_reactions ? r->reaction[r->reaction_governing].daf : 0.0;
 }

@@ -50,6 +50,9 @@ struct bd_deck_resp {
   int fresh;           /* 1: no instant recorded yet (every point computed) */
   size_t prev_n;       /* the last instant: its forces, positions, dynamic parts */
   double prev_x[BD_DECK_MAX_AXLES], prev_F[2][BD_DECK_MAX_AXLES], prev_qd[BD_MAX_MODES];
+  double cur[NEFF];    /* the last instant's value at the governing point pstat */
+  bd_deck_reactions *rx; /* the support reactions (deck_reaction.h) */
+  double rcur[BD_DECK_MAX_SUPPORTS], rmax[BD_DECK_MAX_SUPPORTS], rmin[BD_DECK_MAX_SUPPORTS];
 };
 
 void bd_deck_resp_free(bd_deck_resp *r) {
@@ -69,6 +72,7 @@ void bd_deck_resp_free(bd_deck_resp *r) {
     free(r->nsh[e]);
     free(r->ub[e]);
   }
+  bd_deck_reactions_free(r->rx);
   free(r);
 }
 
@@ -257,6 +261,8 @@ bd_status bd_deck_resp_alloc(const bd_deck_modes *d, const bd_deck_static *s,
   for (size_t e = 0; st == BD_OK && e < r->n_eff; e++)
     for (size_t i = 0; i < n_points; i++) r->smax[e][i] = static_max(r, (bd_deck_effect)e, i);
   if (st == BD_OK) skip_bounds(r);
+  if (st == BD_OK)
+    st = bd_deck_reactions_alloc(d, v->load, v->offset, v->n_axles, static_step, &r->rx, err);
   if (st != BD_OK) {
     bd_deck_resp_free(r);
     return st;
@@ -298,6 +304,12 @@ void bd_deck_resp_reset(bd_deck_resp *r) {
   for (size_t e = 0; e < r->n_eff; e++) {
     for (size_t i = 0; i < r->n_points; i++) r->dmax[e][i] = -HUGE_VAL;
     r->gmax[e] = -HUGE_VAL;
+    r->cur[e] = 0.0;
+  }
+  for (size_t k = 0; k < BD_DECK_MAX_SUPPORTS; k++) {
+    r->rcur[k] = 0.0;
+    r->rmax[k] = -HUGE_VAL;
+    r->rmin[k] = HUGE_VAL;
   }
   r->fresh = 1;
 }
@@ -370,6 +382,31 @@ static int changes(const bd_deck_resp *r, size_t n, const double *x, const doubl
   return 1;
 }
 
+/* The reactions at one instant (the axle's total force: the reaction does
+ * not depend on the wheel line), their extremes over time, refined between
+ * the last instant and this one (bd_deck_reactions_between). */
+static void record_reactions(bd_deck_resp *r, size_t n, const double *x, const double *F,
+                             int lines, const double *qd) {
+  double Ft[BD_DECK_MAX_AXLES];
+  size_t m = n < BD_DECK_MAX_AXLES ? n : BD_DECK_MAX_AXLES;
+  for (size_t j = 0; j < m; j++) {
+    Ft[j] = 0.0;
+    for (size_t l = 0; l < r->n_lines; l++) Ft[j] += line_force(r, n, F, lines, j, l);
+  }
+  bd_deck_reactions_eval(r->rx, m, x, Ft, qd, r->rcur);
+  for (size_t k = 0; k < bd_deck_reactions_count(r->rx); k++) {
+    r->rmax[k] = fmax(r->rmax[k], r->rcur[k]);
+    r->rmin[k] = fmin(r->rmin[k], r->rcur[k]);
+  }
+  if (r->fresh || n != r->prev_n) return;
+  double F0[BD_DECK_MAX_AXLES]; /* the last instant's, between the two */
+  for (size_t j = 0; j < m; j++) {
+    F0[j] = 0.0;
+    for (size_t l = 0; l < r->n_lines; l++) F0[j] += r->prev_F[l][j];
+  }
+  bd_deck_reactions_between(r->rx, m, r->prev_x, x, F0, Ft, r->prev_qd, qd, r->rmax, r->rmin);
+}
+
 /* One instant.  Only the largest value over the points and the value at the
  * point of the largest static maximum are read (bd_deck_resp_daf), so a
  * point that cannot exceed the largest value so far is skipped (exact: the
@@ -404,11 +441,13 @@ static void record(bd_deck_resp *r, const double *q, const double *f, size_t n, 
       }
       double tot = point_total(r, e, i, c, nc, qd);
       ub[i] = tot;
+      if (i == r->pstat[e]) r->cur[e] = tot;
       if (tot > r->dmax[e][i]) r->dmax[e][i] = tot;
       if (tot > g) g = tot;
     }
     r->gmax[e] = g;
   }
+  record_reactions(r, n, x, F, lines, qd);
   r->fresh = 0;
   r->prev_n = n;
   for (size_t j = 0; j < n && j < BD_DECK_MAX_AXLES; j++) {
@@ -467,4 +506,35 @@ bd_status bd_deck_resp_daf(const bd_deck_resp *r, bd_deck_effect e, bd_deck_daf 
   out->daf = out->dynamic_at / out->static_max;
   out->fdaf = out->dynamic_max / out->static_max;
   return BD_OK;
+}
+
+const bd_deck_reactions *bd_deck_resp_reactions(const bd_deck_resp *r) { return r->rx; }
+
+double bd_deck_resp_current(const bd_deck_resp *r, bd_deck_effect e) {
+  return (size_t)e < r->n_eff ? r->cur[e] : 0.0;
+}
+
+const double *bd_deck_resp_current_reactions(const bd_deck_resp *r) { return r->rcur; }
+
+size_t bd_deck_resp_reaction_extremes(const bd_deck_resp *r, bd_deck_reaction *out) {
+  size_t n = bd_deck_reactions_count(r->rx);
+  for (size_t k = 0; k < n; k++) {
+    bd_deck_reaction *o = &out[k];
+    o->support = bd_deck_reactions_support(r->rx, k);
+    o->x = bd_deck_reactions_x(r->rx, k);
+    o->static_max = bd_deck_reactions_static_max(r->rx, k);
+    o->static_min = bd_deck_reactions_static_min(r->rx, k);
+    int rec = r->rmax[k] != -HUGE_VAL; /* something recorded */
+    o->dynamic_max = rec ? r->rmax[k] : 0.0;
+    o->dynamic_min = rec ? r->rmin[k] : 0.0;
+    o->daf = o->static_max > 0.0 ? o->dynamic_max / o->static_max : 0.0;
+  }
+  return n;
+}
+
+size_t bd_deck_reaction_governing(const bd_deck_reaction *r, size_t n) {
+  size_t g = 0;
+  for (size_t k = 1; k < n; k++)
+    if (r[k].static_max > r[g].static_max * (1.0 + 1e-9)) g = k; /* not by rounding */
+  return g;
 }

@@ -142,6 +142,8 @@ static bd_status sweep_forces(const bd_model *md, const bd_deck_modes *m, bd_des
       p->point_moment = s->point[x->moment.point_static];
       p->static_moment = x->moment.static_max;
     }
+    r->members.daf_reaction = bd_deck_mf_reaction_daf(&s->result[s->i_reaction]);
+    r->members.speed_reaction = s->result[s->i_reaction].speed;
   }
   bd_simulate_deck_free(s);
   return st;
@@ -174,6 +176,9 @@ static bd_status sweep_vbi(const bd_model *md, const bd_deck_modes *m, bd_design
       p->static_moment = x->first.moment.static_max;
       p->contact_losses = x->contact_losses;
     }
+    const bd_simulate_deck_vbi_speed *g = &s->result[s->i_reaction];
+    r->members.daf_reaction = g->n_reactions ? g->reaction[g->reaction_governing].daf : 0.0;
+    r->members.speed_reaction = g->speed;
   }
   bd_simulate_deck_vbi_free(s);
   return st;

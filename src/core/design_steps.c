@@ -99,11 +99,8 @@ void bd_dsg_step_members(const bd_model *md, bd_design_result *r) {
              r->method.method.allowance_pct, r->method.allowance_factor);
   else
     snprintf(what, sizeof what, "An allowance (the 1959 method gives none for this bridge)");
-  if (md->bridge.type == BD_DECK_BEAM)
-    snprintf(reaction, sizeof reaction, "the simulated support reaction (end shear) DAF is %.4f",
-             mb->daf_reaction);
-  else
-    snprintf(reaction, sizeof reaction, "the deck sweep records no support reaction");
+  snprintf(reaction, sizeof reaction, "the simulated support reaction (end shear) DAF is %.4f",
+           mb->daf_reaction);
   snprintf(mb->note, sizeof mb->note,
            "%s applies to the midspan and quarter-point "
            "moments of simple spans of rolled shapes and plate girders, where the dynamic stress "

@@ -216,6 +216,8 @@ static bd_status deck_sweep(const bd_model *md, bd_simulate_deck_result *r, bd_e
   for (size_t k = 1; st == BD_OK && k < r->n_speeds; k++) {
     if (r->result[k].daf > r->result[r->i_max].daf) r->i_max = k;
     if (r->result[k].moment.daf > r->result[r->i_moment].moment.daf) r->i_moment = k;
+    if (bd_deck_mf_reaction_daf(&r->result[k]) > bd_deck_mf_reaction_daf(&r->result[r->i_reaction]))
+      r->i_reaction = k;
   }
   r->summary.i_critical = r->i_max;
   if (st == BD_OK && r->n_speeds && md->analysis.convergence_check)

@@ -83,7 +83,11 @@ static bd_status run_speed(const bd_model *md, deck_run *R, const bd_deck_modes 
     bd_vbi_deck_result res;
     bd_status st = bd_vbi_deck_run(d, R->r, R->roads[k], &veh[0], &R->vp, &res, err);
     if (st != BD_OK) return st;
-    if (k == 0) out->first = res;
+    if (k == 0) {
+      out->first = res;
+      out->n_reactions = bd_deck_resp_reaction_extremes(R->r, out->reaction);
+      out->reaction_governing = bd_deck_reaction_governing(out->reaction, out->n_reactions);
+    }
     R->daf[k] = res.deflection.daf;
     R->daf[n + k] = res.moment.daf;
     out->contact_losses += res.vbi.n_contact_loss;
@@ -102,6 +106,10 @@ static void extremes(bd_simulate_deck_vbi_result *o) {
       o->i_characteristic = k;
     if (x->daf_deflection.mean > o->result[o->summary.i_critical].daf_deflection.mean)
       o->summary.i_critical = k;
+    const bd_simulate_deck_vbi_speed *g = &o->result[o->i_reaction];
+    if (x->n_reactions && x->reaction[x->reaction_governing].daf >
+                              g->reaction[g->reaction_governing].daf)
+      o->i_reaction = k;
   }
 }
 

@@ -199,6 +199,7 @@ bd_jnode *bd_json_deck_sweep_head(bd_jdoc *j, const bd_model *md, const char *so
   bd_json_vehicle_roll(j, an, md);
   bd_jdoc_add_int(j, an, "response_points", (long)n_points);
   bd_jdoc_add_string(j, an, "governing_point_rule", bd_deck_governing_rule());
+  bd_jdoc_add_string(j, an, "reaction_definition", bd_deck_reaction_rule());
   bd_json_deck_modes(j, NULL, m);
   return an;
 }
@@ -219,6 +220,29 @@ static void json_deck_effect(bd_jdoc *j, bd_jnode *ro, const bd_load_point *pts,
   bd_json_deck_point(j, ro, key, &pts[e->point_static]);
   snprintf(key, sizeof key, "point_fdaf%s", pt);
   bd_json_deck_point(j, ro, key, &pts[e->point_dynamic]);
+}
+
+/* The support reactions of one crossing: the governing support's under the
+ * beam's names (the largest static reaction), every support in
+ * `reactions`. */
+static void json_deck_reactions(bd_jdoc *j, bd_jnode *ro, const bd_deck_reaction *r, size_t n,
+                                size_t g) {
+  if (!n) return;
+  bd_jdoc_add_number(j, ro, "daf_reaction", r[g].daf);
+  bd_jdoc_add_int(j, ro, "support_static_reaction", (long)r[g].support);
+  bd_jdoc_add_number(j, ro, "static_max_reaction", r[g].static_max);
+  bd_jdoc_add_number(j, ro, "dynamic_max_reaction", r[g].dynamic_max);
+  bd_jnode *arr = bd_jdoc_add_array(j, ro, "reactions");
+  for (size_t k = 0; k < n; k++) {
+    bd_jnode *o = bd_jdoc_add_object(j, arr, NULL);
+    bd_jdoc_add_int(j, o, "support", (long)r[k].support);
+    bd_jdoc_add_number(j, o, "x", r[k].x);
+    bd_jdoc_add_number(j, o, "static_max", r[k].static_max);
+    bd_jdoc_add_number(j, o, "static_min", r[k].static_min);
+    bd_jdoc_add_number(j, o, "dynamic_max", r[k].dynamic_max);
+    bd_jdoc_add_number(j, o, "dynamic_min", r[k].dynamic_min);
+    bd_jdoc_add_number(j, o, "daf", r[k].daf);
+  }
 }
 
 /* The checks of a deck sweep (simulate.h) as the beam's `convergence`, and
@@ -259,12 +283,18 @@ void bd_json_deck_sweep(bd_jdoc *j, const bd_model *md, const bd_simulate_deck_r
     bd_json_deck_point(j, ro, "point_fdaf", &r->point[x->point_dynamic]);
     bd_jdoc_add_number(j, ro, "daf_moment", x->moment.daf);
     json_deck_effect(j, ro, r->point, &x->moment, "moment", "_moment");
+    json_deck_reactions(j, ro, x->reaction, x->n_reactions, x->reaction_governing);
   }
   bd_jnode *mx = bd_jdoc_add_object(j, NULL, "max");
   bd_jdoc_add_number(j, mx, "daf_deflection", r->result[r->i_max].daf);
   bd_jdoc_add_number(j, mx, "speed", r->result[r->i_max].speed);
   bd_jdoc_add_number(j, mx, "daf_moment", r->result[r->i_moment].moment.daf);
   bd_jdoc_add_number(j, mx, "speed_moment", r->result[r->i_moment].speed);
+  const bd_deck_mf_result *xr = &r->result[r->i_reaction];
+  if (xr->n_reactions) {
+    bd_jdoc_add_number(j, mx, "daf_reaction", xr->reaction[xr->reaction_governing].daf);
+    bd_jdoc_add_number(j, mx, "speed_reaction", xr->speed);
+  }
   const bd_deck_mf_result *c = &r->result[r->summary.i_critical];
   json_deck_tail(j, md, &r->summary, c->speed, c->dt, ws);
 }
@@ -298,6 +328,7 @@ void bd_json_deck_vbi_sweep(bd_jdoc *j, const bd_model *md, const bd_simulate_de
     json_deck_effect(j, ro, r->point, &s->first.moment, "moment", "_moment");
     bd_jdoc_add_int(j, ro, "contact_losses", (long)s->contact_losses);
     bd_jdoc_add_bool(j, ro, "stopped", s->first.vbi.stopped);
+    json_deck_reactions(j, ro, s->reaction, s->n_reactions, s->reaction_governing);
   }
   bd_jnode *mx = bd_jdoc_add_object(j, NULL, "max");
   bd_jdoc_add_number(j, mx, "daf_moment", r->result[r->i_max].daf_moment.mean);
@@ -305,6 +336,11 @@ void bd_json_deck_vbi_sweep(bd_jdoc *j, const bd_model *md, const bd_simulate_de
   bd_jdoc_add_number(j, mx, "characteristic_daf_moment",
                      r->result[r->i_characteristic].daf_moment.characteristic);
   bd_jdoc_add_number(j, mx, "speed_characteristic", r->result[r->i_characteristic].speed);
+  const bd_simulate_deck_vbi_speed *xr = &r->result[r->i_reaction];
+  if (xr->n_reactions) {
+    bd_jdoc_add_number(j, mx, "daf_reaction", xr->reaction[xr->reaction_governing].daf);
+    bd_jdoc_add_number(j, mx, "speed_reaction", xr->speed);
+  }
   const bd_simulate_deck_vbi_speed *c = &r->result[r->summary.i_critical];
   json_deck_tail(j, md, &r->summary, c->speed, c->first.vbi.dt, ws);
 }

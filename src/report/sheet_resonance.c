@@ -14,11 +14,9 @@ void bd_sheet_member_note(sheet *s) {
                                          : "Simulated DAmF at the governing point (largest over speeds)",
      "", num(s, m->daf_moment, 4, "DAF moment"),
      "");
-  if (s->r->deck.type == BD_DECK_BEAM)
-    kv(s, "Simulated end-shear (reaction) DAF", "", num(s, m->daf_reaction, 4, "DAF reaction"),
-       qty(s, m->speed_reaction, BD_Q_SPEED, 1, "speed"));
-  else
-    kv(s, "Simulated end-shear (reaction) DAF", "", "not recorded", "the deck sweep has no reactions");
+  kv(s, s->r->deck.type == BD_DECK_BEAM ? "Simulated end-shear (reaction) DAF"
+                                         : "Simulated support-line reaction DAF (largest over speeds)",
+     "", num(s, m->daf_reaction, 4, "DAF reaction"), qty(s, m->speed_reaction, BD_Q_SPEED, 1, "speed"));
   bd_pdf_table_end(s->d);
 }
 
