@@ -40,6 +40,10 @@ struct bd_modes {
   /* closed form */
   double cf_amp; /* sqrt(2/(m L)) [kg^-1/2] */
   double cf_EI;  /* [N m^2] */
+  double *cf_k;  /* n_modes wave numbers k_i = i pi / L [1/m] and A k_i [kg^-1/2 m^-1],
+                  * one allocation: a mode shape at a moving axle (every step) needs
+                  * no division */
+  double *cf_ak;
   /* finite elements: nodal values node-major, [node * n_modes + i] */
   size_t n_nodes;
   double *x;  /* node positions [m] */
@@ -56,6 +60,7 @@ bd_modes_params bd_modes_params_default(void) {
 void bd_modes_free(bd_modes *m) {
   if (!m) return;
   free(m->omega);
+  free(m->cf_k);
   free(m->x);
   free(m->EI);
   free(m->w);
@@ -63,12 +68,17 @@ void bd_modes_free(bd_modes *m) {
   free(m);
 }
 
-static bd_status solve_closed_form(bd_modes *m) {
+static bd_status solve_closed_form(bd_modes *m, bd_error *err) {
   const bd_segment *s = &m->bridge.segment[0];
   m->cf_amp = sqrt(2.0 / (s->mass * m->L));
   m->cf_EI = s->EI;
+  m->cf_k = malloc(2 * m->n_modes * sizeof *m->cf_k);
+  if (!m->cf_k) return bd_error_set(err, BD_ERR_NOMEM, "bd_modes_solve", "wave numbers");
+  m->cf_ak = m->cf_k + m->n_modes;
   for (size_t i = 0; i < m->n_modes; i++) {
     double k = (double)(i + 1) * M_PI / m->L;
+    m->cf_k[i] = k;
+    m->cf_ak[i] = m->cf_amp * k;
     m->omega[i] = k * k * sqrt(s->EI / s->mass);
   }
   return BD_OK;
@@ -204,7 +214,7 @@ bd_status bd_modes_solve(const bd_bridge *b, const bd_modes_params *p,
     return bd_error_set(err, BD_ERR_NOMEM, "bd_modes_solve", "frequencies");
   }
   st = m->method == BD_MODES_FE ? solve_fe(m, par.elements_per_span, err)
-                                : solve_closed_form(m);
+                                : solve_closed_form(m, err);
   if (st != BD_OK) {
     bd_modes_free(m);
     return st;
@@ -236,13 +246,27 @@ static void zero(double *a, size_t n) {
 
 /* Closed form: sin(k t), cos(k t) by rotation recurrence (one sin/cos per
  * call instead of one per mode; error grows like k * eps, harmless for the
- * few tens of modes kept). */
+ * few tens of modes kept).  The wave numbers come from the table (cf_k,
+ * cf_ak: the same products as computed here before, so the same bits); the
+ * shapes and slopes alone (an axle's contact, every step) take a loop of
+ * their own without the tests of the other outputs. */
 static void eval_closed(const bd_modes *m, double x, double *phi, double *dphi,
                         double *ddphi, double *mom, double *shear) {
   double t = M_PI * x / m->L, c1 = cos(t), s1 = sin(t);
   double c = c1, s = s1, A = m->cf_amp;
+  if (phi && !ddphi && !mom && !shear) {
+    const double *ak = m->cf_ak;
+    for (size_t i = 0; i < m->n_modes; i++) {
+      phi[i] = A * s;
+      if (dphi) dphi[i] = ak[i] * c;
+      double cn = c * c1 - s * s1;
+      s = s * c1 + c * s1;
+      c = cn;
+    }
+    return;
+  }
   for (size_t i = 0; i < m->n_modes; i++) {
-    double k = (double)(i + 1) * M_PI / m->L;
+    double k = m->cf_k[i];
     if (phi) phi[i] = A * s;
     if (dphi) dphi[i] = A * k * c;
     if (ddphi) ddphi[i] = -A * k * k * s;

@@ -288,6 +288,7 @@ bd_status bd_response_alloc(const bd_modes *m, const bd_response_params *p,
   double sup[BD_MAX_SPANS + 1]; /* reaction influence lines: restrained supports */
   for (size_t k = 0; k < r->nsup; k++) {
     r->x_sup[k] = bd_bridge_support_x(r->b, k);
+    r->sup_sec[k] = bd_response_first_above(r->x, r->ns, r->x_sup[k]);
     if (r->b->support[k] == BD_SUPPORT_FREE) continue; /* no reaction: stays 0 */
     sup[r->n_rs] = (double)k;
     r->rs_idx[r->n_rs++] = k;

@@ -60,6 +60,7 @@ struct bd_response {
   size_t nm, ns, nsup;
   double length;   /* [m] */
   double x_sup[BD_MAX_SPANS + 1]; /* support positions [m] */
+  size_t sup_sec[BD_MAX_SPANS + 1]; /* the first section past each (ns if none) */
   size_t n_rs;     /* restrained (not free) supports, with a reaction */
   size_t rs_idx[BD_MAX_SPANS + 1]; /* their support indices */
   int uniform_ei;  /* one EI over the whole beam: deflections by statics */

@@ -29,8 +29,9 @@
  * at every section, with nsup + 1 influence evaluations per force instead of
  * ns (those evaluations were the hot spot of a crossing). */
 
-static void add_event(bd_response *r, double xe, double c) {
-  size_t s = bd_response_first_above(r->x, r->ns, xe);
+/* Event c at xe into the sums of s, the first section past it (a force's
+ * by bisection, add_event; a support's is fixed: r->sup_sec). */
+static void add_event_at(bd_response *r, size_t s, double xe, double c) {
   if (s >= r->ns || c == 0.0) return;
   double *a = r->acc + 4 * s, x2 = xe * xe;
   a[0] += c;
@@ -39,29 +40,46 @@ static void add_event(bd_response *r, double xe, double c) {
   a[3] += c * x2 * xe;
 }
 
+static void add_event(bd_response *r, double xe, double c) {
+  add_event_at(r, bd_response_first_above(r->x, r->ns, xe), xe, c);
+}
+
 /* The sweep: moments into v[ns..2ns), and for a uniform EI the deflections
- * into v[0..ns) (w0, wl: the exact static deflections at both ends). */
-static void static_sweep(bd_response *r, double m0, double w0, double wl, double *v) {
+ * into v[0..ns) but for their linear part w0 + theta0 x, which the record
+ * adds point by point (lin: w0, theta0; w0, wl: the exact static deflections
+ * at both ends). */
+static void static_sweep(bd_response *r, double m0, double w0, double wl, double *v,
+                         double *lin) {
   size_t ns = r->ns;
+  const double *acc = r->acc, *xs = r->x;
   double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0, k = -1.0 / (6.0 * r->EI0);
+  if (!r->uniform_ei) {
+    for (size_t s = 0; s < ns; s++) {
+      s0 += acc[4 * s];
+      s1 += acc[4 * s + 1];
+      v[ns + s] = m0 + s0 * xs[s] - s1;
+    }
+    return;
+  }
+  double m3 = 3.0 * m0;
   for (size_t s = 0; s < ns; s++) {
-    const double *a = r->acc + 4 * s, x = r->x[s];
+    const double *a = acc + 4 * s, x = xs[s];
     s0 += a[0];
     s1 += a[1];
     s2 += a[2];
     s3 += a[3];
     v[ns + s] = m0 + s0 * x - s1;
-    if (r->uniform_ei) v[s] = (3.0 * m0 * x * x + (((s0 * x - 3.0 * s1) * x + 3.0 * s2) * x - s3)) * k;
+    v[s] = (m3 * x * x + (((s0 * x - 3.0 * s1) * x + 3.0 * s2) * x - s3)) * k;
   }
-  if (!r->uniform_ei) return;
-  double theta0 = (wl - w0 - v[ns - 1]) / r->length;
-  for (size_t s = 0; s < ns; s++) v[s] += w0 + theta0 * r->x[s];
+  lin[0] = w0;
+  lin[1] = (wl - w0 - v[ns - 1]) / r->length;
 }
 
-/* The static part at every point into v (point order) and the modal static
- * coordinates subtracted from r->dq. */
+/* The static part at every point into v (point order; for a uniform EI the
+ * deflections without their linear part lin, see static_sweep) and the
+ * modal static coordinates subtracted from r->dq. */
 static void static_part(bd_response *r, size_t n_forces, const double *x_force,
-                        const double *force, const double *phi, double *v) {
+                        const double *force, const double *phi, double *v, double *lin) {
   size_t nm = r->nm, ns = r->ns;
   double *vr = v + 2 * ns;
   memset(vr, 0, r->nsup * sizeof *vr);
@@ -93,16 +111,39 @@ static void static_part(bd_response *r, size_t n_forces, const double *x_force,
     if (fixed0) m0 += fj * bd_influence_eval(r->il_m, 0, xj);
     add_event(r, xj, -fj);
   }
-  for (size_t k = 0; k < r->nsup; k++) add_event(r, r->x_sup[k], vr[k]);
-  static_sweep(r, m0, w0, wl, v);
+  for (size_t k = 0; k < r->nsup; k++) add_event_at(r, r->sup_sec[k], r->x_sup[k], vr[k]);
+  static_sweep(r, m0, w0, wl, v, lin);
 }
 
 /* dn[p] = sum_i tab[i np + p] dq[i], i ascending: per point the order of a
- * dot product, four points at a time (independent accumulators, which the
- * compiler keeps in vector registers). */
+ * dot product, eight points at a time (independent accumulators, which the
+ * compiler keeps in vector registers; one load of dq[i] serves eight). */
 static void modal_sum(const double *restrict tab, const double *restrict dq, size_t nm,
                       size_t np, double *restrict dn) {
   size_t p = 0;
+  for (; p + 8 <= np; p += 8) {
+    double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0, a4 = 0.0, a5 = 0.0, a6 = 0.0, a7 = 0.0;
+    for (size_t i = 0; i < nm; i++) {
+      const double *row = tab + i * np + p, d = dq[i];
+      a0 += row[0] * d;
+      a1 += row[1] * d;
+      a2 += row[2] * d;
+      a3 += row[3] * d;
+      a4 += row[4] * d;
+      a5 += row[5] * d;
+      a6 += row[6] * d;
+      a7 += row[7] * d;
+    }
+    double *o = dn + p;
+    o[0] = a0;
+    o[1] = a1;
+    o[2] = a2;
+    o[3] = a3;
+    o[4] = a4;
+    o[5] = a5;
+    o[6] = a6;
+    o[7] = a7;
+  }
   for (; p + 4 <= np; p += 4) {
     double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
     for (size_t i = 0; i < nm; i++) {
@@ -124,6 +165,48 @@ static void modal_sum(const double *restrict tab, const double *restrict dq, siz
   }
 }
 
+/* One point of an instant that refines (bd_response_peak_ok): the total vp
+ * into the running extremes and the test for a candidate of a smooth peak
+ * (response_peak.c): in a smooth interval so far, the middle sample (t1) an
+ * extreme of the last three, i.e. the differences d2 = v(t1) - v(t2) and
+ * d0 = v(t1) - v(t) both >= 0 or both <= 0, not both 0 (flat: the parabola
+ * c = 0, which the refinement rejects).  With the sign of the rise
+ * s = sign(v(t) - v(t1)) = -sign(d0), and rise[p] the last step's (the sign
+ * of -d2: a - b = -(b - a) in floating point), that is s != rise[p].  The
+ * last step was refined wherever pk->rough is 0, so rise is current there.
+ * The running maximum holds v(t1) (recorded last step), so a fall (s < 0)
+ * cannot raise it and a rise cannot lower the minimum: one comparison in
+ * the common case (both where s = 0: equal, or a NaN, never in a valid run,
+ * which makes a candidate whose refinement tracks nothing).  Returns the
+ * new count of candidates (cand[nc] is written in any case: it has room for
+ * every point). */
+static inline size_t record_point(bd_track *restrict tr, bd_peak *restrict pk, size_t p,
+                                  double vp, double t, size_t nc) {
+  double u = pk->v1[p];
+  pk->v0[p] = vp;
+  int s;
+  if (vp > u) {
+    s = 1;
+    if (vp > tr->max) {
+      tr->max = vp;
+      tr->t_max = t;
+    }
+  } else if (vp < u) {
+    s = -1;
+    if (vp < tr->min) {
+      tr->min = vp;
+      tr->t_min = t;
+    }
+  } else {
+    s = 0;
+    bd_response_track(tr, vp, t);
+  }
+  pk->cand[nc] = p;
+  nc += (size_t)(!pk->rough[p] & (s != pk->rise[p]));
+  pk->rise[p] = (signed char)s;
+  return nc;
+}
+
 void bd_response_record(bd_response *r, double t, const double *q, size_t n_forces,
                         const double *x_force, const double *force) {
   bd_response_record_phi(r, t, q, n_forces, x_force, force, NULL);
@@ -133,47 +216,40 @@ void bd_response_record(bd_response *r, double t, const double *q, size_t n_forc
  * (pk.v0, point order), the dynamic parts into pk.dnew: the modal sum runs
  * mode by mode along all points (modal_t is mode-major), which keeps the
  * summation order of a dot product per point (the same rounding) with
- * independent accumulators. */
+ * independent accumulators.  A total is (static + linear part) + dynamic,
+ * the linear part only for the deflections of a uniform EI. */
 void bd_response_record_phi(bd_response *r, double t, const double *q, size_t n_forces,
                             const double *x_force, const double *force, const double *phi) {
   if (!r || !q) return;
-  size_t nm = r->nm, np = r->np;
-  double *v = r->pk.v0, *dn = r->pk.dnew;
-  memcpy(r->dq, q, nm * sizeof *q);
-  static_part(r, n_forces, x_force, force, phi, v);
-  modal_sum(r->modal_t, r->dq, nm, np, dn);
+  size_t nm = r->nm, np = r->np, ns = r->ns;
   bd_peak *pk = &r->pk;
-  pk->n_cand = 0;
-  if (!bd_response_peak_ok(r, t, n_forces)) {
-    for (size_t p = 0; p < np; p++) {
+  double *v = pk->v0, *dn = pk->dnew, lin[2] = {0.0, 0.0};
+  memcpy(r->dq, q, nm * sizeof *q);
+  static_part(r, n_forces, x_force, force, phi, v, lin);
+  modal_sum(r->modal_t, r->dq, nm, np, dn);
+  int ok = bd_response_peak_ok(r, t, n_forces);
+  size_t p0 = 0, nc = 0;
+  if (r->uniform_ei) { /* the deflections with their linear part (static_sweep) */
+    for (size_t s = 0; s < ns; s++) {
+      double vp = (v[s] + (lin[0] + lin[1] * r->x[s])) + dn[s];
+      if (ok) {
+        nc = record_point(&r->tr_w[s], pk, s, vp, t, nc);
+      } else {
+        v[s] = vp;
+        bd_response_track(&r->tr_w[s], vp, t);
+      }
+    }
+    p0 = ns;
+  }
+  if (ok) {
+    for (size_t p = p0; p < np; p++) nc = record_point(&r->tr_w[p], pk, p, v[p] + dn[p], t, nc);
+  } else {
+    for (size_t p = p0; p < np; p++) {
       v[p] += dn[p];
       bd_response_track(&r->tr_w[p], v[p], t);
     }
-  } else {
-    /* with the candidates of a smooth peak (response_peak.c): in a smooth
-     * interval so far, the middle sample (t1) an extreme of the last three,
-     * i.e. the differences d2 = v(t1) - v(t2) and d0 = v(t1) - v(t) both
-     * >= 0 or both <= 0, not both 0 (flat: the parabola c = 0, which the
-     * refinement rejects).  d2 is exactly minus the last step's d0 (a - b =
-     * -(b - a) in floating point), whose sign pk->rise keeps: only the sign
-     * of d0 is new.  The last step was refined wherever pk->rough is
-     * 0, so rise is current there.  A NaN (never in a valid run) makes a
-     * candidate whose refinement tracks nothing. */
-    const double *v1 = pk->v1;
-    const unsigned char *rough = pk->rough;
-    signed char *rise = pk->rise;
-    size_t *cand = pk->cand, nc = 0;
-    for (size_t p = 0; p < np; p++) {
-      double vp = v[p] + dn[p];
-      v[p] = vp;
-      bd_response_track(&r->tr_w[p], vp, t);
-      double d0 = v1[p] - vp;
-      int s0 = (d0 > 0.0) - (d0 < 0.0), s2 = rise[p];
-      rise[p] = (signed char)-s0;
-      if (!rough[p] & (s2 * s0 >= 0) & ((s2 | s0) != 0)) cand[nc++] = p;
-    }
-    pk->n_cand = nc;
   }
+  pk->n_cand = nc;
   bd_response_peak_refine(r, t, n_forces, x_force, force);
   r->n_recorded++;
 }
