@@ -128,6 +128,26 @@ bd_mf_params bd_sim_mf_params(const bd_model *md) {
   return p;
 }
 
+/* The road resolution of the interaction step: the solver meets the road at
+ * the step ends only (the tyre's elevation and slope there, the road linear
+ * between), so a ramp or bump shorter than a few steps is smeared over a step
+ * and its impulse depends on where the step ends fall.  At least
+ * FEATURE_STEPS steps over each ramp's run and each bump's length (planks and
+ * gaps are steps in height: no step rule resolves them).  The 27.43 mm ramp
+ * of [GuptaTraillNash1980] at the default 0.1 m changed the moment DAmF by
+ * 0.8-1.0 % under dt/2; 2 steps over it still 0.27 %, 4 steps at most 0.03 %
+ * (examples/decks/gupta1980-model-c-*.json, 6.1-12.2 m/s). */
+#define FEATURE_STEPS 4.0
+
+static double feature_resolution(const bd_road_spec *road, double resolution) {
+  for (size_t i = 0; i < road->n_features; i++) {
+    const bd_road_feature *f = &road->feature[i];
+    if ((f->kind == BD_ROAD_RAMP || f->kind == BD_ROAD_BUMP) && f->length > 0.0)
+      resolution = fmin(resolution, f->length / FEATURE_STEPS);
+  }
+  return resolution;
+}
+
 bd_vbi_params bd_sim_vbi_params(const bd_model *md) {
   const bd_analysis *a = &md->analysis;
   bd_vbi_params p = bd_vbi_params_default();
@@ -137,7 +157,10 @@ bd_vbi_params bd_sim_vbi_params(const bd_model *md) {
   if (a->vehicle_mode_fraction > 0) p.vehicle_mode_fraction = a->vehicle_mode_fraction;
   p.integrator = (bd_vbi_integrator)a->integrator;
   p.free_vibration_time = a->free_vibration_time;
-  if (md->road.given) p.approach_length = md->road.params.approach_length;
+  if (md->road.given) {
+    p.approach_length = md->road.params.approach_length;
+    p.road_resolution = feature_resolution(&md->road, p.road_resolution);
+  }
   p.convergence_check = 0; /* done once, at the critical speed (bd_sim_run) */
   return p;
 }
