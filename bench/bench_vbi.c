@@ -395,9 +395,40 @@ static void run_ref(int argc, char **argv) {
   for (size_t k = 0; k < c.n_profiles; k++) bd_road_free(roads[k]);
 }
 
+/* CPU [s] of what a sweep of k trucks headway apart pays once, not per
+ * crossing: the response tables and the group's exact static extremes
+ * (bd_response_prepare_static, the work of the sweep's first DAF; 1
+ * thread), so that the scaling compares the crossings themselves. */
+static double group_static_cpu(size_t n_trucks, double headway) {
+  bd_modes *m = span(15.0, 28125.0, 5.655, 0.03, 10);
+  bd_vehicle tr = truck40();
+  double load[BD_VEHICLE_MAX_AXLES], force[BD_VBI_MAX_CONTACTS], off[BD_VBI_MAX_CONTACTS];
+  bd_error err;
+  bd_error_init(&err);
+  if (bd_vehicle_static_loads(&tr, "truck", load, NULL, &err)) die("loads", &err);
+  size_t n = 0;
+  for (size_t k = 0; k < n_trucks; k++)
+    for (size_t j = 0; j < tr.n_axles; j++) {
+      force[n] = load[j];
+      off[n++] = headway * (double)k + tr.axle[j].x;
+    }
+  bd_response *r = NULL;
+  bd_response_params rp = bd_response_params_default();
+  double c0 = bench_cpu_s();
+  if (bd_response_alloc(m, &rp, NULL, 0, &r, &err) ||
+      bd_response_prepare_static(r, force, off, n, 1, &err))
+    die("static extremes", &err);
+  double cpu = bench_cpu_s() - c0;
+  bd_response_free(r);
+  bd_modes_free(m);
+  return cpu;
+}
+
 /* CPU per crossing against the modes and the vehicles, with the linear
  * model fitted through the ends and checked in the middle: the issue asks
- * for cost per crossing at most linear in both. */
+ * for cost per crossing at most linear in both.  The vehicles: also per
+ * crossing without the group's once-per-sweep static extremes (a sweep of
+ * 14 crossings pays them once; the reference sweep, 2420). */
 static void run_scale(void) {
 #ifdef BD_HAVE_OPENMP
   omp_set_num_threads(1);
@@ -426,23 +457,39 @@ static void run_scale(void) {
          1e3 * per[2]);
   c.n_modes = 10;
   size_t trucks[3] = {1, 2, 4};
-  double pt[3];
+  double pt[3], px[3], daf4 = 0.0;
   for (int k = 0; k < 3; k++) {
     c.n_trucks = trucks[k];
     sweep_out o;
     sweep(&c, roads, &o);
+    double once = group_static_cpu(trucks[k], c.headway);
     pt[k] = o.cpu / (double)o.crossings;
+    px[k] = (o.cpu - once) / (double)o.crossings;
     steps[k] = (double)o.steps / (double)o.crossings;
     bsteps[k] = (double)o.bridge_steps / (double)o.crossings;
+    daf4 = o.daf_m[3];
     printf("  %zu truck(s) %.0f m apart: %.3f ms CPU/crossing (%.2f x one truck; %.0f steps, "
-           "%.0f on the bridge; %.3f us per step, %.2f x one truck's)\n",
+           "%.0f on the bridge; %.3f us per step, %.2f x one truck's); without the group's "
+           "static extremes (%.1f ms once per sweep): %.3f ms (%.2f x one truck)\n",
            trucks[k], c.headway, 1e3 * pt[k], pt[k] / pt[0], steps[k], bsteps[k],
-           1e6 * pt[k] / steps[k], (pt[k] / steps[k]) / (pt[0] / steps[0]));
+           1e6 * pt[k] / steps[k], (pt[k] / steps[k]) / (pt[0] / steps[0]), 1e3 * once,
+           1e3 * px[k], px[k] / px[0]);
   }
+  c.n_trucks = 4; /* the same convoy on the single clock (bd_vbi_params.multirate = 0) */
+  c.p.multirate = 0;
+  sweep_out o1;
+  sweep(&c, roads, &o1);
+  double p1 = (o1.cpu - group_static_cpu(4, c.headway)) / (double)o1.crossings;
+  printf("  4 trucks on the single clock (multirate 0): %.3f ms CPU/crossing without the static "
+         "extremes (%.2f x one truck; %.0f steps); mean DAmF at %.0f km/h %.6f, multirate "
+         "%.6f\n",
+         1e3 * p1, p1 / px[0], (double)o1.steps / (double)o1.crossings, 10.0 + 20.0 * 3.0,
+         o1.daf_m[3], daf4);
+  c.p.multirate = 1;
   double s1 = pt[0] / steps[0], s4 = pt[2] / steps[2], bv = (s4 - s1) / 3.0;
   printf("  linear in the vehicles: %.3f + %.3f k us per step (through 1 and 4 trucks); 2 trucks "
-         "predicted %.3f, measured %.3f us; the convoy's longer crossing alone is %.2f x the "
-         "steps of one truck\n",
+         "predicted %.3f, measured %.3f us; the convoy takes %.2f x the steps of one truck "
+         "(those of the own clocks off the bridge included)\n",
          1e6 * (s1 - bv), 1e6 * bv, 1e6 * (s1 + bv), 1e6 * pt[1] / steps[1], steps[2] / steps[0]);
   for (size_t k = 0; k < c.n_profiles; k++) bd_road_free(roads[k]);
 }

@@ -250,6 +250,7 @@ static void test_per_vehicle_solve(void) {
   bd_road *road = road_b11();
   if (!road) return;
   bd_vbi_params p = bd_vbi_params_default();
+  p.multirate = 0; /* the dense solver keeps the single clock: compare the solves alone */
   bd_vbi_vehicle v[4];
   size_t counts[2] = {2, 4};
   for (int kind = 0; kind < 2; kind++)

@@ -203,6 +203,20 @@ typedef struct {
                                  arithmetic of the Newmark step it halves) and
                                  0.1 m of road per step misses narrow road
                                  features (joint gap) */
+  int multirate;              /* exact modal, per-vehicle solver, two or more
+                                 vehicles and no history callback only.  1
+                                 (default): while the bridge is loaded, a
+                                 vehicle wholly off it (not braking) is
+                                 advanced on its own clock at the approach
+                                 step (the vehicle rule) instead of the
+                                 bridge step, and rejoins the common time at
+                                 a step end before its front axle enters; a
+                                 vehicle that has left is advanced for
+                                 free_vibration_time more on its own clock,
+                                 then no longer (as in a crossing of its
+                                 own).  0: every vehicle on the common
+                                 clock to the end (the single-clock
+                                 reference) */
 } bd_vbi_params;
 
 bd_vbi_params bd_vbi_params_default(void);

@@ -70,7 +70,7 @@ static double time_step(const bd_vbi_bridge *br, const bd_vbi_vehicle *veh, size
 /* ------------------------------------------------------------------ */
 /* workspace                                                           */
 
-static void ws_free(ws_t *w) {
+void bd_vbi_ws_free(ws_t *w) {
   free(w->omega);
   free(w->zeta);
   free(w->Mv);
@@ -96,6 +96,7 @@ static void ws_free(ws_t *w) {
   free(w->bk_idx);
   free(w->bk_inv);
   bd_vbi_approach_free(w->app);
+  bd_vbi_multirate_free(w->mr);
 }
 
 /* ------------------------------------------------------------------ */
@@ -298,17 +299,9 @@ static bd_status ws_alloc(ws_t *w, size_t nmax) {
   return BD_OK;
 }
 
-struct bd_vbi_sink {
-  bd_response *resp;
-  bd_vbi_history_fn hist;
-  void *ctx;
-  bd_vbi_result *out;
-  int recording;
-  bd_vbi_static *stat; /* trajectory static reference, or NULL (platoon) */
-};
-
 void bd_vbi_sink_accept(ws_t *w, bd_vbi_sink *s, double t) {
-  for (size_t c = 0; c < w->ncont; c++) {
+  for (size_t l = 0; l < w->n_live; l++) { /* a detached vehicle's entries stay, off the bridge */
+    size_t c = w->live[l];
     const contact_t *C = &w->con[c];
     w->x_hist[c] = C->x;
     w->f_hist[c] = C->F;
@@ -348,13 +341,17 @@ void bd_vbi_sink_accept(ws_t *w, bd_vbi_sink *s, double t) {
   }
 }
 
-/* 1 when every axle of vehicle k is past the bridge (or it stopped). */
-static int vehicle_done(const ws_t *w, size_t k) {
+int bd_vbi_vehicle_done(const ws_t *w, size_t k) {
   const vrun_t *R = &w->veh[k];
   if (R->stopped) return 1;
   double S = bd_vehicle_length(&R->in->vehicle);
   if (R->in->direction < 0) return R->x + S < 0.0;
   return R->x - S > w->L;
+}
+
+double bd_vbi_entry_distance(const ws_t *w, size_t k) {
+  const vrun_t *R = &w->veh[k];
+  return R->in->direction < 0 ? R->x - w->L : -R->x;
 }
 
 /* Time until the first front axle reaches its bridge end at the current
@@ -363,7 +360,7 @@ static double time_to_entry(const ws_t *w) {
   double tmin = HUGE_VAL;
   for (size_t k = 0; k < w->nveh; k++) {
     const vrun_t *R = &w->veh[k];
-    double d = R->in->direction < 0 ? R->x - w->L : -R->x;
+    double d = bd_vbi_entry_distance(w, k);
     if (d <= 1e-9 * (1.0 + w->L)) return 0.0;
     if (R->v > 0.0 && !R->stopped) tmin = fmin(tmin, d / R->v);
   }
@@ -419,9 +416,9 @@ static bd_status check_input(const bd_vbi_bridge *br, const bd_response *resp,
   return BD_OK;
 }
 
-static bd_status setup(ws_t *w, const bd_vbi_bridge *br, const bd_road *road,
-                       const bd_vbi_vehicle *veh, size_t n, const bd_vbi_params *p,
-                       bd_error *err) {
+bd_status bd_vbi_ws_setup(ws_t *w, const bd_vbi_bridge *br, const bd_road *road,
+                          const bd_vbi_vehicle *veh, size_t n, const bd_vbi_params *p,
+                          bd_error *err) {
   memset(w, 0, sizeof *w);
   w->m = br->beam;
   w->deck = br->deck;
@@ -466,6 +463,7 @@ static bd_status setup(ws_t *w, const bd_vbi_bridge *br, const bd_road *road,
     dof += bd_vehicle_dofs(&veh[k].vehicle) + (roll[k] ? bd_vehicle_roll_dofs(&veh[k].vehicle) : 0);
     c0 += R->nc;
   }
+  bd_vbi_live_update(w);
   return BD_OK;
 }
 
@@ -528,7 +526,7 @@ static bd_status time_loop(ws_t *w, bd_vbi_sink *sink, double dt, double dt_app,
   bd_vbi_sink_accept(w, sink, t);
   while (st == BD_OK) {
     int all_done = 1;
-    for (size_t k = 0; k < w->nveh; k++) all_done &= vehicle_done(w, k);
+    for (size_t k = 0; k < w->nveh; k++) all_done &= bd_vbi_vehicle_done(w, k);
     if (all_done && isnan(t_done)) t_done = t;
     if (!isnan(t_done) && t >= t_done + p->free_vibration_time - 1e-12 * (1.0 + t)) break;
     double h = dt;
@@ -550,6 +548,9 @@ static bd_status time_loop(ws_t *w, bd_vbi_sink *sink, double dt, double dt_app,
       if (bd_vbi_approach_ready(w, w->app_h)) h = te < w->app_h * (1.0 - 1e-9) ? te : w->app_h;
     } else if (!has_bridge(w)) {
       h = dt_app;
+    } else if (w->mr) {
+      st = bd_vbi_multirate_schedule(w, t, h, out, err);
+      if (st) break;
     }
     st = bd_vbi_step_advance(w, &t, h, out, sink, err);
     if (st == BD_OK && out->steps > max_steps)
@@ -608,7 +609,7 @@ static bd_status run_once(const bd_vbi_bridge *br, bd_response *resp, const bd_r
   memset(out, 0, sizeof *out);
   out->min_speed = HUGE_VAL;
   ws_t w;
-  bd_status st = setup(&w, br, road, veh, n, p, err);
+  bd_status st = bd_vbi_ws_setup(&w, br, road, veh, n, p, err);
   if (!st) st = bd_vbi_step_initial(&w, out, err);
   bd_vbi_sink sink = {resp, hist, ctx, out, 0, NULL};
   if (!st && resp && !is_platoon(veh, n)) st = bd_vbi_static_alloc(br->beam, resp, &sink.stat, err);
@@ -618,6 +619,7 @@ static bd_status run_once(const bd_vbi_bridge *br, bd_response *resp, const bd_r
   double t = 0.0;
   if (!st && bd_vbi_approach_applies(&w) && time_to_entry(&w) > 0.0)
     st = bd_vbi_approach_alloc(&w, w.app_h = approach_step(&w, veh, n, dt_app), &w.app, err);
+  if (!st) st = bd_vbi_multirate_alloc(&w, br, road, veh, hist != NULL, dt_app, &w.mr, err);
   if (!st) {
     result_start(&w, dt, out);
     for (size_t c = 0; c < w.ncont; c++) w.p_hist[c] = w.con[c].P;
@@ -635,7 +637,7 @@ static bd_status run_once(const bd_vbi_bridge *br, bd_response *resp, const bd_r
     st = platoon_daf(&w, resp, &out->daf, err);
   }
   bd_vbi_static_free(sink.stat);
-  ws_free(&w);
+  bd_vbi_ws_free(&w);
   return st;
 }
 

@@ -140,6 +140,7 @@ static void vehicle_solve(ws_t *w, const double *b, double *y) {
   }
   double *g = w->bk_lu, *s = w->bk_lu + w->nloc; /* scratch between factorisations */
   for (size_t k = 0; k < w->bk_n; k++) {
+    if (w->bk_n == w->nveh && w->veh[k].detached) continue; /* held (vbi_multirate.c) */
     size_t n = w->bk_off[k + 1] - w->bk_off[k];
     const size_t *idx = w->bk_idx + w->bk_off[k];
     for (size_t q = 0; q < n; q++) {
@@ -214,7 +215,8 @@ static void free_response(ws_t *w, const bd_sdof_coef *cf) {
   size_t nm = w->nm;
   double *f0 = w->ex_f, *fk = w->ex_f + nm;
   memset(f0, 0, 2 * nm * sizeof *f0);
-  for (size_t c = 0; c < w->ncont; c++) {
+  for (size_t l = 0; l < w->n_live; l++) {
+    size_t c = w->live[l];
     const contact_t *C = &w->con[c];
     const double *p0 = w->phi0 + c * nm, *p1 = w->phi + c * nm;
     if (C->F != 0.0 && on_bridge(w, C->x))
@@ -265,7 +267,8 @@ static void dot3(const double *a, const double *b, const double *c, const double
 static size_t couple(ws_t *w, const bd_sdof_coef *cf, double h) {
   size_t nm = w->nm, m = 0;
   nm_coef k = newmark(h);
-  for (size_t c = 0; c < w->ncont; c++) {
+  for (size_t l = 0; l < w->n_live; l++) {
+    size_t c = w->live[l];
     const contact_t *C = &w->con[c];
     if (C->dof != NONE && C->contact && on_bridge(w, C->x1)) w->ex_list[m++] = c;
   }
@@ -391,7 +394,6 @@ bd_status bd_vbi_exact_solve(ws_t *w, double t1, double h, bd_error *err) {
   if (solve_forces(w, m))
     return bd_error_set(err, BD_ERR_NUMERIC, FN,
                         "singular contact-force system at t = %g s, h = %g s", t1, h);
-  for (size_t i = 0; i < w->nv; i++) w->u1[nm + i] = w->ex_y[i];
   for (size_t r = 0; r < w->ncon; r++) w->lam[r] = w->ex_y[w->nv + r];
   if (act) {
     st = modal_update(w, cf, m, t1, h, err);
@@ -399,8 +401,18 @@ bd_status bd_vbi_exact_solve(ws_t *w, double t1, double h, bd_error *err) {
   } else {
     for (size_t i = 0; i < nm; i++) w->u1[i] = w->v1[i] = w->a1[i] = 0.0;
   }
-  if (bd_vbi_newmark_rates(w, h, nm, w->n))
-    return bd_error_set(err, BD_ERR_NUMERIC, FN, "non-finite state at t = %g s, h = %g s", t1,
-                        h);
+  for (size_t k = 0; k < w->nveh; k++) {
+    size_t g0 = w->veh[k].dof0, n = vehicle_dof_end(w, k) - g0;
+    if (w->veh[k].detached) { /* on its own clock (vbi_multirate.c): held */
+      memcpy(w->u1 + g0, w->u + g0, n * sizeof(double));
+      memcpy(w->v1 + g0, w->v + g0, n * sizeof(double));
+      memcpy(w->a1 + g0, w->a + g0, n * sizeof(double));
+      continue;
+    }
+    memcpy(w->u1 + g0, w->ex_y + (g0 - nm), n * sizeof(double));
+    if (bd_vbi_newmark_rates(w, h, g0, g0 + n))
+      return bd_error_set(err, BD_ERR_NUMERIC, FN, "non-finite state at t = %g s, h = %g s", t1,
+                          h);
+  }
   return BD_OK;
 }

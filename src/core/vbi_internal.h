@@ -76,9 +76,12 @@ typedef struct {
   double mass;
   double brake_moment[BD_VEHICLE_MAX_BODIES]; /* per unit braking force [m] */
   size_t pitch_dof[BD_VEHICLE_MAX_BODIES];
+  int detached;             /* on its own clock (vbi_multirate.c): the common
+                               step holds its state, position and events */
 } vrun_t;
 
 typedef struct bd_vbi_approach bd_vbi_approach; /* vbi_approach.c */
+typedef struct bd_vbi_multirate bd_vbi_multirate; /* vbi_multirate.c */
 
 typedef struct {
   const bd_modes *m;         /* the beam, or NULL */
@@ -158,6 +161,12 @@ typedef struct {
   double *bk_lu;                   /* one block's LU, then columns of its inverse */
   bd_vbi_approach *app;            /* exact propagator off the bridge, or NULL */
   double app_h;                    /* its step [s] */
+  bd_vbi_multirate *mr;            /* own clocks of the vehicles off the bridge, or NULL */
+  /* the contacts and sliders of the vehicles on the common clock, ascending
+   * (all of them but those of detached vehicles, vbi_multirate.c): the
+   * per-step loops visit these only */
+  size_t n_live, live[BD_VBI_MAX_CONTACTS];
+  size_t n_live_fr, live_fr[BD_VBI_MAX_CONTACTS];
 } ws_t;
 
 enum { CON_JOINT = 0, CON_TYRE = 1, CON_STICK = 2 };
@@ -176,8 +185,53 @@ bd_status bd_vbi_approach_step(ws_t *w, double h); /* BD_OK */
 
 
 /* Where accepted steps go (responses, history, result); vbi.c. */
-typedef struct bd_vbi_sink bd_vbi_sink;
+typedef struct bd_vbi_sink {
+  bd_response *resp;
+  bd_vbi_history_fn hist;
+  void *ctx;
+  bd_vbi_result *out;
+  int recording;
+  struct bd_vbi_static *stat; /* trajectory static reference, or NULL (platoon) */
+} bd_vbi_sink;
 void bd_vbi_sink_accept(ws_t *w, bd_vbi_sink *s, double t);
+
+/* vbi.c: the workspace of n vehicles veh on bridge br (allocated, the
+ * vehicles at their start positions; BD_ERR_INPUT / BD_ERR_NOMEM), and its
+ * release (of a zeroed or set-up workspace). */
+bd_status bd_vbi_ws_setup(ws_t *w, const bd_structure *br, const bd_road *road,
+                          const bd_vbi_vehicle *veh, size_t n, const bd_vbi_params *p,
+                          bd_error *err);
+void bd_vbi_ws_free(ws_t *w);
+/* Distance of vehicle k's front axle to its bridge end at the accepted
+ * state [m] (<= 0: at or past the entry), and 1 when every axle of it is
+ * past the bridge (or it stopped). */
+double bd_vbi_entry_distance(const ws_t *w, size_t k);
+int bd_vbi_vehicle_done(const ws_t *w, size_t k);
+
+/* vbi_multirate.c: own clocks for the vehicles wholly off the loaded
+ * bridge (bd_vbi_params.multirate).  alloc leaves *out NULL where it does
+ * not apply (one vehicle, the Newmark integrator, the dense solver, a
+ * history callback); dt_app is the own step [s]. */
+bd_status bd_vbi_multirate_alloc(const ws_t *w, const bd_structure *br, const bd_road *road,
+                                 const bd_vbi_vehicle *veh, int has_hist, double dt_app,
+                                 bd_vbi_multirate **out, bd_error *err);
+void bd_vbi_multirate_free(bd_vbi_multirate *mr);
+/* Before the common step [t, t + h] of the loaded bridge: rejoins at t the
+ * vehicles on their own clock that would come within two steps of the
+ * entry, detaches the vehicles far from it and those that have left (the
+ * latter advanced by free_vibration_time at once).  Their steps and events
+ * go to out. */
+bd_status bd_vbi_multirate_schedule(ws_t *w, double t, double h, bd_vbi_result *out,
+                                    bd_error *err);
+/* Contact-loss event ev into out's list in time order (own clocks report
+ * theirs late); counts it in out->n_contact_loss. */
+void bd_vbi_event_add(bd_vbi_result *out, const bd_vbi_event *ev);
+/* The live lists of w from the vehicles' detached flags. */
+void bd_vbi_live_update(ws_t *w);
+/* The first vehicle DOF of vehicle k and the one past its last (global). */
+static inline size_t vehicle_dof_end(const ws_t *w, size_t k) {
+  return k + 1 < w->nveh ? w->veh[k + 1].dof0 : w->n;
+}
 
 /* vbi_step.c: static equilibrium at t = 0 (with the initial bounce), and one
  * step of h_full with event location (every sub-step goes to the sink). */

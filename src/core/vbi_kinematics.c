@@ -16,9 +16,9 @@ void bd_vbi_kinematics_trial(ws_t *w, double t0, double h) {
     const bd_vbi_vehicle *in = R->in;
     R->t_brake1 = R->t_brake;
     R->stopped1 = R->stopped;
-    if (R->stopped) {
+    if (R->stopped || R->detached) { /* detached: on its own clock (vbi_multirate.c) */
       R->x1 = R->x;
-      R->v1 = 0.0;
+      R->v1 = R->stopped ? 0.0 : R->v;
       continue;
     }
     double dir = in->direction < 0 ? -1.0 : 1.0;
@@ -64,7 +64,8 @@ double bd_vbi_braking_force(const ws_t *w, const vrun_t *R, double t) {
 
 /* Contact positions at the trial time and the modal values there. */
 void bd_vbi_contacts_trial(ws_t *w) {
-  for (size_t c = 0; c < w->ncont; c++) {
+  for (size_t l = 0; l < w->n_live; l++) { /* a detached vehicle's stay, off the bridge */
+    size_t c = w->live[l];
     contact_t *C = &w->con[c];
     const vrun_t *R = &w->veh[C->veh];
     double dir = R->in->direction < 0 ? -1.0 : 1.0;

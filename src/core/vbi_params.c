@@ -61,6 +61,7 @@ bd_vbi_params bd_vbi_params_default(void) {
   p.max_event_iterations = 50;
   p.solver = BD_VBI_SOLVER_SCHUR;
   p.approach_exact = 0;
+  p.multirate = 1;
   return p;
 }
 

@@ -146,13 +146,15 @@ void bd_vbi_assemble_rhs(ws_t *w, double t1, double h) {
   nm_coef k = newmark(h);
   memset(w->bd, 0, w->nloc * sizeof(double));
   double *y = w->tmp; /* a1 u0 + v0 (the bridge part only while it is active) */
-  for (size_t i = w->active ? 0 : w->nm; i < w->n; i++) y[i] = k.a1 * w->u[i] + w->v[i];
+  for (size_t i = 0; w->active && i < w->nm; i++) y[i] = k.a1 * w->u[i] + w->v[i];
   if (w->active)
     for (size_t i = 0; i < w->nm; i++)
       rhs_add(w, i, k.a0 * w->u[i] + k.a2 * w->v[i] + k.a3 * w->a[i] +
                         2.0 * w->zeta[i] * w->omega[i] * y[i]);
   for (size_t q = 0; q < w->nveh; q++) { /* C is block diagonal by vehicle */
-    size_t j0 = w->veh[q].dof0, j1 = q + 1 < w->nveh ? w->veh[q + 1].dof0 : w->n;
+    if (w->veh[q].detached) continue; /* on its own clock: held */
+    size_t j0 = w->veh[q].dof0, j1 = vehicle_dof_end(w, q);
+    for (size_t gi = j0; gi < j1; gi++) y[gi] = k.a1 * w->u[gi] + w->v[gi];
     for (size_t gi = j0; gi < j1; gi++) {
       size_t i = gi - w->nm;
       w->tmp2[i] = w->Mv[i] * (k.a0 * w->u[gi] + k.a2 * w->v[gi] + k.a3 * w->a[gi]);
@@ -161,7 +163,8 @@ void bd_vbi_assemble_rhs(ws_t *w, double t1, double h) {
                      w->tmp2 + (j0 - w->nm));
     for (size_t gi = j0; gi < j1; gi++) rhs_add(w, gi, w->tmp2[gi - w->nm]);
   }
-  for (size_t c = 0; c < w->ncont; c++) {
+  for (size_t l = 0; l < w->n_live; l++) { /* not the detached vehicles: held */
+    size_t c = w->live[l];
     const contact_t *C = &w->con[c];
     const double *ph = w->phi + c * w->nm;
     double vc = contact_speed(w, C);
@@ -179,8 +182,8 @@ void bd_vbi_assemble_rhs(ws_t *w, double t1, double h) {
     if (w->active)
       for (size_t i = 0; i < w->nm; i++) rhs_add(w, i, -ph[i] * val);
   }
-  for (size_t f = 0; f < w->nfric; f++) {
-    const friction_t *F = &w->fr[f];
+  for (size_t l = 0; l < w->n_live_fr; l++) {
+    const friction_t *F = &w->fr[w->live_fr[l]];
     if (F->state == 0) continue;
     double s = (double)F->state * F->Flim; /* force on DOFs: -h s Flim */
     rhs_add(w, F->dof_a, -s);
@@ -263,7 +266,8 @@ int bd_vbi_newmark_rates(ws_t *w, double h, size_t i0, size_t i1) {
 
 /* Trial forces and event functions. */
 static void trial_forces(ws_t *w) {
-  for (size_t c = 0; c < w->ncont; c++) {
+  for (size_t l = 0; l < w->n_live; l++) { /* a detached vehicle's are held */
+    size_t c = w->live[l];
     contact_t *C = &w->con[c];
     if (C->dof == NONE) {
       C->F1 = C->P;
@@ -290,10 +294,12 @@ static void trial_forces(ws_t *w) {
     if (w->con_kind[r] == CON_TYRE) w->con[id].F1 += w->lam[r];
     else if (w->con_kind[r] == CON_STICK) w->fr[id].force1 = w->lam[r];
   }
-  for (size_t c = 0; c < w->ncont; c++)
-    if (w->con[c].dof != NONE && w->con[c].contact) w->con[c].g1 = w->con[c].F1;
-  for (size_t f = 0; f < w->nfric; f++) {
-    friction_t *F = &w->fr[f];
+  for (size_t l = 0; l < w->n_live; l++) {
+    contact_t *C = &w->con[w->live[l]];
+    if (C->dof != NONE && C->contact) C->g1 = C->F1;
+  }
+  for (size_t l = 0; l < w->n_live_fr; l++) {
+    friction_t *F = &w->fr[w->live_fr[l]];
     if (F->state == 0) {
       F->g1 = F->Flim - fabs(F->force1);
     } else {
@@ -384,7 +390,12 @@ static void lock_rates_friction(ws_t *w, const friction_t *F) {
   project_rates(w, g, 0.0);
 }
 
-static size_t n_events(const ws_t *w) { return w->ncont + w->nfric; }
+/* The events of the vehicles on the common clock: their contacts, then
+ * their sliders (event e: contact e, or slider e - ncont). */
+static size_t n_live_events(const ws_t *w) { return w->n_live + w->n_live_fr; }
+static size_t live_event(const ws_t *w, size_t l) {
+  return l < w->n_live ? w->live[l] : w->ncont + w->live_fr[l - w->n_live];
+}
 
 void bd_vbi_event_g(const ws_t *w, size_t e, double *g0, double *g1, int *locked) {
   if (e < w->ncont) {
@@ -407,14 +418,8 @@ static void switch_event(ws_t *w, size_t e, double t, bd_vbi_result *out) {
     if (C->contact) {
       C->contact = 0;
       C->F = 0.0;
-      if (out->n_contact_loss < BD_VBI_MAX_EVENTS) {
-        bd_vbi_event *ev = &out->contact_loss[out->n_contact_loss];
-        ev->t = t;
-        ev->x = C->x;
-        ev->vehicle = C->veh;
-        ev->axle = C->axle;
-      }
-      out->n_contact_loss++;
+      bd_vbi_event ev = {t, C->x, C->veh, C->axle};
+      bd_vbi_event_add(out, &ev);
     } else {
       C->contact = 1;
       if (C->rigid) lock_rates_contact(w, e);
@@ -453,16 +458,16 @@ static void accept(ws_t *w) {
     R->t_brake = R->t_brake1;
     R->stopped = R->stopped1;
   }
-  for (size_t c = 0; c < w->ncont; c++) {
-    contact_t *C = &w->con[c];
+  for (size_t l = 0; l < w->n_live; l++) { /* a detached vehicle's are held */
+    contact_t *C = &w->con[w->live[l]];
     C->x = C->x1;
     C->r = C->r1;
     C->F = C->F1;
     C->D = C->D1;
     C->g0 = C->g1;
   }
-  for (size_t f = 0; f < w->nfric; f++) {
-    friction_t *F = &w->fr[f];
+  for (size_t l = 0; l < w->n_live_fr; l++) {
+    friction_t *F = &w->fr[w->live_fr[l]];
     F->force = F->force1;
     F->g0 = F->g1;
     F->t_prev = w->t_trial0;
@@ -489,7 +494,8 @@ bd_status bd_vbi_step_advance(ws_t *w, double *t, double h_full, bd_vbi_result *
   while (remaining > tol) {
     double h = remaining;
     size_t target = NONE;
-    for (size_t e = 0; e < n_events(w); e++) {
+    for (size_t l = 0; l < n_live_events(w); l++) {
+      size_t e = live_event(w, l);
       if (e < w->ncont) w->con[e].locked = 0;
       else w->fr[e - w->ncont].locked = 0;
     }
@@ -499,7 +505,8 @@ bd_status bd_vbi_step_advance(ws_t *w, double *t, double h_full, bd_vbi_result *
       if (st) return st;
       double th_min = 2.0;
       size_t e_min = NONE;
-      for (size_t e = 0; e < n_events(w); e++) {
+      for (size_t l = 0; l < n_live_events(w); l++) {
+        size_t e = live_event(w, l);
         double g0, g1;
         int locked;
         bd_vbi_event_g(w, e, &g0, &g1, &locked);
