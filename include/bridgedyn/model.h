@@ -21,6 +21,7 @@ extern "C" {
 #define BD_MAX_AXLES 32
 #define BD_MAX_SPEEDS 4096
 #define BD_MAX_OUTPUT_SECTIONS 32
+#define BD_MAX_RESPONSE_LINES 16 /* analysis.response_lines of a deck with width */
 #define BD_TEXT_MAX 128
 #define BD_MAX_VEHICLES 4      /* = BD_VBI_MAX_VEHICLES */
 #define BD_MAX_FEATURES 16
@@ -101,6 +102,11 @@ typedef struct {
   size_t sections_per_span;
   size_t n_output_sections;
   double output_section[BD_MAX_OUTPUT_SECTIONS]; /* [m] */
+  /* the response lines across a deck with width (girder lines, edges):
+     transverse y [m] within +-width/2; 0 lines = the default set of
+     bd_simulate_deck_points (simulate.h) */
+  size_t n_response_lines;
+  double response_line[BD_MAX_RESPONSE_LINES]; /* [m] */
   /* vehicle-bridge interaction (bd_vbi_params) */
   double vehicle_mode_fraction; /* dt <= this x period of the highest vehicle mode (0.05) */
   int convergence_check;        /* 1: rerun one speed with dt/2 and report (default 1) */

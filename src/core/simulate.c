@@ -156,7 +156,8 @@ static bd_status deck_supported(const bd_model *md, bd_error *err) {
 
 size_t bd_simulate_deck_points(const bd_model *md, bd_load_point **out) {
   const bd_bridge *b = &md->bridge;
-  size_t ny = b->type == BD_DECK_PLATE ? BD_SIMULATE_PLATE_LINES : 3;
+  size_t n_user = md->analysis.n_response_lines;
+  size_t ny = n_user ? n_user : b->type == BD_DECK_PLATE ? BD_SIMULATE_PLATE_LINES : 3;
   size_t per = md->analysis.sections_per_span ? md->analysis.sections_per_span
                                               : bd_response_params_default().sections_per_span;
   bd_load_point *p = malloc((per * b->n_spans + 1) * ny * sizeof *p);
@@ -167,7 +168,8 @@ size_t bd_simulate_deck_points(const bd_model *md, bd_load_point **out) {
     for (size_t i = (s == 0 ? 0 : 1); i <= per; i++) {
       double x = bd_bridge_support_x(b, s) + b->span[s] * (double)i / (double)per;
       for (size_t j = 0; j < ny; j++)
-        p[k++] = (bd_load_point){x, 0.5 * b->width - b->width * (double)j / (double)(ny - 1)};
+        p[k++] = (bd_load_point){x, n_user ? md->analysis.response_line[j]
+                                           : 0.5 * b->width - b->width * (double)j / (double)(ny - 1)};
     }
   return k;
 }

@@ -101,6 +101,31 @@ static bd_status parse_output_sections(bd_in *in, const cJSON *analysis, bd_mode
   return st;
 }
 
+/* analysis.response_lines: the transverse positions of the response points
+ * on a deck with width (a beam has one line, its axis: refused there). */
+static bd_status parse_response_lines(bd_in *in, const cJSON *analysis, bd_model *m) {
+  const char *path = "$.analysis.response_lines";
+  const cJSON *j = bd_in_member(analysis, "response_lines");
+  if (!j) return BD_OK;
+  if (m->bridge.type == BD_DECK_BEAM)
+    return bd_in_error(in, path,
+                       "needs a deck with width ($.bridge.type \"beam_torsion\" or \"plate\"): "
+                       "a beam responds on its axis only");
+  size_t n = 0;
+  bd_status st = bd_in_array_of(in, j, path, "an array of transverse positions y across the deck",
+                                1, BD_MAX_RESPONSE_LINES, &n);
+  double h = 0.5 * m->bridge.width;
+  bd_range r = {-h, h, 0, 0};
+  for (size_t i = 0; st == BD_OK && i < n; ++i) {
+    bd_path p;
+    bd_in_path_index(p, path, i);
+    st = bd_in_quantity(in, cJSON_GetArrayItem(j, (int)i), p, "m", r,
+                        &m->analysis.response_line[i]);
+  }
+  m->analysis.n_response_lines = n;
+  return st;
+}
+
 static bd_status parse_analysis(bd_in *in, const cJSON *j, bd_model *m) {
   const char *path = "$.analysis";
   bd_analysis *a = &m->analysis;
@@ -125,6 +150,7 @@ static bd_status parse_analysis(bd_in *in, const cJSON *j, bd_model *m) {
   if (st == BD_OK)
     st = bd_in_opt_count(in, j, path, "sections_per_span", 2, 1000, &a->sections_per_span);
   if (st == BD_OK) st = parse_output_sections(in, j, m);
+  if (st == BD_OK) st = parse_response_lines(in, j, m);
   if (st == BD_OK)
     st = bd_in_opt_quantity(in, j, path, "vehicle_mode_fraction", "1", bd_in_range_fraction,
                             &a->vehicle_mode_fraction);

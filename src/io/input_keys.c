@@ -58,8 +58,8 @@ const char *const bd_in_keys_axle[] = {"load", "offset", BD_NOTE_KEYS, NULL};
 const char *const bd_in_keys_sweep[] = {"from", "to", "step", BD_NOTE_KEYS, NULL};
 const char *const bd_in_keys_analysis[] = {
     "modes", "elements_per_span", "method", "dt", "steps_per_crossing", "mode_fraction",
-    "free_vibration_time", "sections_per_span", "output_sections", "vehicle_mode_fraction",
-    "convergence_check", "characteristic_k", "confidence", "integrator", BD_NOTE_KEYS, NULL};
+    "free_vibration_time", "sections_per_span", "output_sections", "response_lines",
+    "vehicle_mode_fraction", "convergence_check", "characteristic_k", "confidence", "integrator", BD_NOTE_KEYS, NULL};
 const char *const bd_in_keys_road[] = {
     "class",    "gd_n0", "waviness", "n_min", "n_max", "harmonics", "profiles",
     "seed",     "tyre_patch", "approach", "exit", "dx", "features", "measured",
