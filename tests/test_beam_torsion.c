@@ -221,6 +221,20 @@ static void test_bad_input(void) {
   bd_test_int(bd_bridge_check(&b, "$.bridge", &err), BD_ERR_INPUT, "negative GJ rejected");
   bd_test_contains(err.where, "$.bridge.section[0].GJ", "path of GJ");
   bd_test_contains(err.message, "N m^2", "unit of GJ");
+  for (int neg = 0; neg < 2; neg++) { /* zero and negative polar inertia, and zero GJ */
+    b = gupta_model_b();
+    b.polar_inertia[0] = neg ? -1.0 : 0.0;
+    bd_error_init(&err);
+    bd_test_int(bd_bridge_check(&b, "$.bridge", &err), BD_ERR_INPUT, "polar inertia %g rejected",
+                b.polar_inertia[0]);
+    bd_test_contains(err.where, "$.bridge.section[0].polar_inertia", "path of the polar inertia");
+    bd_test_contains(err.message, "kg m^2/m", "unit of the polar inertia");
+  }
+  b = gupta_model_b();
+  b.GJ[0] = 0.0;
+  bd_error_init(&err);
+  bd_test_int(bd_bridge_check(&b, "$.bridge", &err), BD_ERR_INPUT, "zero GJ rejected");
+  bd_test_contains(err.where, "$.bridge.section[0].GJ", "path of GJ = 0");
   b = gupta_model_b();
   b.width = 0.0;
   bd_error_init(&err);

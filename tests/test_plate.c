@@ -370,6 +370,22 @@ static void test_bad_input(void) {
   bd_error_init(&err);
   bd_test_int(bd_bridge_check(&b, "$.bridge", &err), BD_ERR_INPUT, "zero Dy rejected");
   bd_test_contains(err.message, "N m", "unit of Dy");
+  /* every rigidity and the mass: zero and negative, path and unit named */
+  const char *key[] = {"Dx", "Dy", "Dxy", "mass_per_area", "D1"};
+  const char *unit[] = {"N m", "N m", "N m", "kg/m^2", "N m"};
+  for (int k = 0; k < 5; k++)
+    for (int neg = k == 4; neg < 2; neg++) { /* D1 = 0 is allowed */
+      b = gupta_c();
+      double *v[] = {&b.plate.Dx, &b.plate.Dy, &b.plate.Dxy, &b.plate.mass_per_area, &b.plate.D1};
+      *v[k] = neg ? -1.0 : 0.0;
+      bd_error_init(&err);
+      bd_test_int(bd_bridge_check(&b, "$.bridge", &err), BD_ERR_INPUT, "%s = %g rejected", key[k],
+                  *v[k]);
+      char path[64];
+      snprintf(path, sizeof path, "$.bridge.plate.%s", key[k]);
+      bd_test_contains(err.where, path, "path of %s", key[k]);
+      bd_test_contains(err.message, unit[k], "unit of %s", key[k]);
+    }
   double spans[2] = {10.0, 10.0};
   b = bd_bridge_continuous(2, spans, 1e9, 5e3, 0.02);
   b.type = BD_DECK_PLATE;

@@ -76,12 +76,21 @@
  *      deflection instead of moment          1.432 1.404 1.401 1.219 1.146
  *      Newmark, h = 0.1 T_min (the seed's)   1.557 1.557 1.553 1.254 1.232
  *      responses at midspan                  1.507 1.508 1.505 1.241 1.289
+ *      responses at 0.55 L (10.06 m: the     1.365 1.368 1.361 1.188 1.267
+ *        static moment of 8.23 m mirrored)
  *      responses on the centre line y = 0        - 1.565 1.594 1.254 1.232
  *      static reference, braked axle loads   1.362 1.339 1.334 1.254 1.053
- *      plate Mx of its 5 modes alone             - 1.408 1.401 1.226     -
+ *      plate Mx of its 5 modes alone             - 1.408 1.401 1.226 1.141
+ *      plate section moment (Mx integrated       - 1.558 1.557 1.288 1.191
+ *        across: a force summation)
+ *      the same at midspan                       - 1.511 1.511 1.278 1.263
  *    and, run once: 10 plate modes 1.568; one wheel line (the planar vehicle;
  *    its Mx is singular, 5 modes alone 1.405); tyres that never leave the road
- *    (reference_model_a, C_b = 1.2: 1.424 against 1.433).  None gives the
+ *    (reference_model_a, C_b = 1.2: 1.424 against 1.433); the 5 modes alone
+ *    with one wheel line eccentric 1.399, e of the width 1.387.  The
+ *    section moment is the beam's (the plate's modes (m, 1) are the beam's,
+ *    the others integrate to zero across); at 10.06 m every model gives 1.37
+ *    but the ramp alone 1.19.  None gives the
  *    plate near 1.36 / 1.41, the beams above it and eccentric above symmetric
  *    with the single effects kept; no tolerance is widened and no parameter
  *    fitted.
@@ -142,11 +151,12 @@ typedef struct {
                       share of the period of the highest mode kept */
   double ref_load; /* 1 + the front axle's braking load transfer as a share of
                       its static load in the static reference (0: none) */
-  int midspan;     /* 1: every response point at midspan (the seed's Figs. 6-8) */
+  double x_frac;   /* > 0: every response point at x = x_frac L (0.5: midspan, the
+                      seed's Figs. 6-8); 0: the grid along the span */
 } reading_t;
 
 static reading_t reading_default(void) {
-  return (reading_t){9.144, 0.6, 0.0, NAN, 0.0, 0.0, 0};
+  return (reading_t){9.144, 0.6, 0.0, NAN, 0.0, 0.0, 0.0};
 }
 
 /* Set-up of one model and path: modes, surfaces, responses. */
@@ -185,7 +195,7 @@ static setup_t set_up(char which, const bd_vbi_vehicle *v, const reading_t *rd) 
   double yr = isnan(rd->y_resp) ? v->y : rd->y_resp;
   bd_load_point pts[NP];
   for (int k = 0; k < NP; k++)
-    pts[k] = (bd_load_point){rd->midspan ? 0.5 * L_SPAN : L_SPAN * k / (NP - 1.0), yr};
+    pts[k] = (bd_load_point){rd->x_frac > 0.0 ? rd->x_frac * L_SPAN : L_SPAN * k / (NP - 1.0), yr};
   bd_deck_vehicle dv;
   double lines[2];
   bd_deck_static_params sp = bd_deck_static_params_default();
@@ -380,8 +390,10 @@ static double reference_model_a(double x_b, double xs, double dt) {
  * without the static correction). */
 typedef struct {
   const bd_deck_modes *d;
+  const bd_vbi_vehicle *v; /* the section moment's axle modal values */
   size_t nm;
-  double shape[NP][MAXM], dmax[NP];
+  double shape[NP][MAXM], dmax[NP]; /* mode i's Mx at point k (the section
+                                       moment: its integral across) */
 } modal_t;
 
 static void modal_fn(void *ctx, const bd_vbi_state *s) {
@@ -405,10 +417,34 @@ static void axle_phi(const bd_deck_modes *d, const bd_vbi_vehicle *v, double x, 
   }
 }
 
-static double modal_worst(double y, const bd_road *road, double *ramp) {
-  static modal_t c;
+/* The readings with their own recorder fn (filling dmax[NP]): the largest
+ * ratio dmax[ks] / smax over the braking starts C_b and, in *ramp, the ramp
+ * alone, on the plate's modes d. */
+static double over_cb(const bd_deck_modes *d, const bd_road *road, bd_vbi_vehicle v,
+                      bd_vbi_history_fn fn, void *ctx, double *dmax, double smax, size_t ks,
+                      double *ramp) {
+  bd_error err;
+  bd_error_init(&err);
+  bd_vbi_params p = bd_vbi_params_default();
+  p.road_resolution = 0.005;
+  double best = 0.0;
+  for (size_t n = 0; n <= NCB; n++) { /* n = NCB: the ramp alone */
+    for (size_t k = 0; k < NP; k++) dmax[k] = -HUGE_VAL;
+    v.braking = n < NCB;
+    v.brake_x = n < NCB ? (CB[n] - 1.0) * L_SPAN : 0.0;
+    bd_vbi_result res;
+    if (bd_vbi_deck_crossing(d, road, &v, 1, &p, fn, ctx, &res, &err)) die("reading", &err);
+    if (n < NCB) best = fmax(best, dmax[ks] / smax);
+    else *ramp = dmax[ks] / smax;
+  }
+  return best;
+}
+
+/* Model C's 5 plate modes (the seed's) and the vehicle on its path at y,
+ * for the readings' own recorders (c->v points at *v). */
+static bd_deck_modes *reading_set_up(modal_t *c, bd_vbi_vehicle *v, double y) {
   reading_t rd = reading_default();
-  bd_vbi_vehicle v = gupta_vehicle(y, 1.829, 0.0, &rd);
+  *v = gupta_vehicle(y, 1.829, 0.0, &rd);
   bd_bridge b = model('C');
   bd_error err;
   bd_error_init(&err);
@@ -416,8 +452,18 @@ static double modal_worst(double y, const bd_road *road, double *ramp) {
   mp.n_modes = 5;
   bd_deck_modes *d = NULL;
   if (bd_deck_modes_solve(&b, &mp, &d, &err)) die("plate modes", &err);
-  c.d = d;
-  c.nm = bd_deck_modes_count(d);
+  c->d = d;
+  c->v = v;
+  c->nm = bd_deck_modes_count(d);
+  return d;
+}
+
+static double modal_worst(double y, const bd_road *road, double *ramp) {
+  static modal_t c;
+  bd_vbi_vehicle v;
+  bd_deck_modes *d = reading_set_up(&c, &v, y);
+  bd_error err;
+  bd_error_init(&err);
   double phi[MAXM], smax[NP], P[2], best = 0.0;
   for (size_t k = 0; k < NP; k++) {
     bd_deck_modes_eval(d, (bd_load_point){L_SPAN * (double)k / (NP - 1.0), y}, phi, c.shape[k]);
@@ -438,17 +484,58 @@ static double modal_worst(double y, const bd_road *road, double *ramp) {
   }
   size_t ks = 0;
   for (size_t k = 0; k < NP; k++) ks = smax[k] > smax[ks] ? k : ks;
-  bd_vbi_params p = bd_vbi_params_default();
-  p.road_resolution = 0.005;
-  for (size_t n = 0; n <= NCB; n++) { /* n = NCB: the ramp alone */
-    for (size_t k = 0; k < NP; k++) c.dmax[k] = -HUGE_VAL;
-    v.braking = n < NCB;
-    v.brake_x = n < NCB ? (CB[n] - 1.0) * L_SPAN : 0.0;
-    bd_vbi_result res;
-    if (bd_vbi_deck_crossing(d, road, &v, 1, &p, modal_fn, &c, &res, &err)) die("modal", &err);
-    if (n < NCB) best = fmax(best, c.dmax[ks] / smax[ks]);
-    else *ramp = c.dmax[ks] / smax[ks];
+  best = over_cb(d, road, v, modal_fn, &c, c.dmax, smax[ks], ks, ramp);
+  bd_deck_modes_free(d);
+  return best;
+}
+
+/* The plate's section moment, the integral of Mx over the width (what a force
+ * summation over the whole section gives): the exact static moment of the
+ * axle forces (the beam's influence line: equilibrium) plus the modal
+ * correction sum (q_i - q_i static) M_i, M_i the integral of mode i's Mx
+ * across (midpoint rule, 200 strips); its DAmF at the first point of the
+ * largest static moment (at_mid 0) or at midspan (1). */
+static void section_fn(void *ctx, const bd_vbi_state *s) {
+  modal_t *c = ctx;
+  if (!s->recording) return;
+  double qs[MAXM] = {0.0}, phi[MAXM];
+  for (size_t j = 0; j < s->n_contacts; j++) {
+    axle_phi(c->d, c->v, s->x_contact[j], phi);
+    for (size_t i = 0; i < c->nm; i++)
+      qs[i] += s->force[j] * phi[i] / pow(bd_deck_modes_omega(c->d, i), 2);
   }
+  for (size_t k = 0; k < NP; k++) {
+    double xs = L_SPAN * (double)k / (NP - 1.0), M = 0.0;
+    for (size_t j = 0; j < s->n_contacts; j++) M += s->force[j] * il_moment(xs, s->x_contact[j]);
+    for (size_t i = 0; i < c->nm; i++) M += (s->q[i] - qs[i]) * c->shape[k][i];
+    c->dmax[k] = fmax(c->dmax[k], M);
+  }
+}
+
+static double section_worst(double y, const bd_road *road, int at_mid, double *ramp) {
+  static modal_t c;
+  bd_vbi_vehicle v;
+  bd_deck_modes *d = reading_set_up(&c, &v, y);
+  bd_error err;
+  bd_error_init(&err);
+  double phi[MAXM], mx[MAXM], smax[NP], P[2], best = 0.0, top = 0.0;
+  const int NY = 200;
+  if (bd_vehicle_static_loads(&v.vehicle, "hs20", P, NULL, &err)) die("loads", &err);
+  for (size_t k = 0; k < NP; k++) {
+    double xs = L_SPAN * (double)k / (NP - 1.0);
+    for (size_t i = 0; i < c.nm; i++) c.shape[k][i] = 0.0;
+    for (int l = 0; l < NY; l++) {
+      bd_deck_modes_eval(d, (bd_load_point){xs, -0.5 * WIDTH + (l + 0.5) * WIDTH / NY}, phi, mx);
+      for (size_t i = 0; i < c.nm; i++) c.shape[k][i] += mx[i] * WIDTH / NY;
+    }
+    smax[k] = 0.0;
+    for (double X = 0.0; X <= L_SPAN + SPACING; X += 1e-3)
+      smax[k] = fmax(smax[k], P[0] * il_moment(xs, X) + P[1] * il_moment(xs, X - SPACING));
+    top = fmax(top, smax[k]);
+  }
+  size_t ks = NP / 2;
+  for (size_t k = NP; !at_mid && k-- > 0;) ks = smax[k] >= top * (1.0 - 1e-9) ? k : ks;
+  best = over_cb(d, road, v, section_fn, &c, c.dmax, smax[ks], ks, ramp);
   bd_deck_modes_free(d);
   return best;
 }
@@ -499,8 +586,10 @@ static void readings(const bd_road *road) {
   nw.h_tmin = 0.1;
   row("Newmark, h = 0.1 T_min", road, nw, 1);
   reading_t mid = r;
-  mid.midspan = 1;
+  mid.x_frac = 0.5;
   row("responses at midspan", road, mid, 2);
+  mid.x_frac = 0.55; /* 10.06 m: the grid point mirroring 8.23 m, equal static moment */
+  row("responses at 0.55 L (twin of 8.23 m)", road, mid, 2);
   reading_t cl = r;
   cl.y_resp = 0.0;
   row("responses on the centre line y = 0", road, cl, 0);
@@ -508,8 +597,16 @@ static void readings(const bd_road *road) {
   br.ref_load = 1.0 + 0.6 * 1.829 / SPACING * 2.0; /* front: P + 0.6 W h / s, W = 2 P */
   row("static reference with braked axle loads", road, br, 2);
   double ramp, tmp, mc = modal_worst(0.0, road, &ramp);
-  printf("  reading %-42s A   -    C %.3f  C ecc %.3f  C ramp alone %.3f\n",
-         "plate Mx of its 5 modes alone", mc, modal_worst(0.167 * 0.5 * WIDTH, road, &tmp), ramp);
+  double mce = modal_worst(0.167 * 0.5 * WIDTH, road, &tmp), mcb = modal_worst(0.0, NULL, &tmp);
+  printf("  reading %-42s A   -    C %.3f  C ecc %.3f  C ramp alone %.3f  C braking alone %.3f\n",
+         "plate Mx of its 5 modes alone", mc, mce, ramp, mcb);
+  for (int k = 0; k < 2; k++) {
+    double sr, se = 0.0, sc = section_worst(0.0, road, k, &sr);
+    double sce = section_worst(0.167 * 0.5 * WIDTH, road, k, &se), scb = section_worst(0.0, NULL, k, &se);
+    printf("  reading %-42s A   -    C %.3f  C ecc %.3f  C ramp alone %.3f  C braking alone %.3f\n",
+           k ? "plate section moment, at midspan" : "plate section moment (integral of Mx)", sc, sce,
+           sr, scb);
+  }
 }
 
 int main(void) {
