@@ -180,6 +180,72 @@ static void expect_rules_error(const char *text, const char *path_part, const ch
   bd_rules_free(r);
 }
 
+/* A text longer than its field (provision.h) is refused with the key, the
+ * limit and the file, not cut: main cut it silently (get_string).  The '@'
+ * of text becomes len characters 'x'. */
+static char *filled(const char *text, size_t len) {
+  const char *at = strchr(text, '@');
+  size_t head = (size_t)(at - text), n = strlen(text) + len;
+  char *out = malloc(n);
+  memcpy(out, text, head);
+  memset(out + head, 'x', len);
+  memcpy(out + head + len, at + 1, strlen(at + 1) + 1);
+  return out;
+}
+
+static void expect_too_long(const char *text, size_t len, const char *path_part,
+                            const char *message_part, const char *what) {
+  char *t = filled(text, len);
+  bd_rules *r = bd_rules_alloc();
+  bd_error err;
+  bd_error_init(&err);
+  bd_status st = bd_rules_parse(r, t, "long.json", &err);
+  bd_test_int(st, BD_ERR_RULES, "too long %s: refused", what);
+  bd_test_contains(err.where, path_part, "too long %s: path", what);
+  bd_test_contains(err.message, message_part, "too long %s: message", what);
+  bd_test_contains(err.file, "long.json", "too long %s: the rules file", what);
+  bd_rules_free(r);
+  free(t);
+}
+
+#define PROV(ID, NOTE, REST)                                                              \
+  "{\"code\":\"X\",\"edition\":\"1\",\"provisions\":[{\"id\":\"" ID "\",\"clause\":\"c\","    \
+  "\"status\":\"verified\",\"quantity\":\"I\",\"applies_to\":\"a\",\"note\":\"" NOTE "\"" REST "}]}"
+
+static void test_too_long(void) {
+  expect_too_long(PROV("@", "n", ""), 64, "$.provisions[0]",
+                  "\"id\" is longer than 63 characters (got 64)", "id");
+  expect_too_long(PROV("x", "@", ""), BD_PROV_NOTE, "$.provisions[0]",
+                  "\"note\" is longer than 4095 characters", "note");
+  expect_too_long("{\"code\":\"@\",\"edition\":\"1\",\"provisions\":[]}", BD_PROV_TEXT, "$",
+                  "\"code\" is longer than 159 characters", "code");
+  expect_too_long(PROV("x", "n", ",\"functions\":{\"I\":{\"variable\":\"L\",\"unit\":\"@\","
+                               "\"result_unit\":\"1\",\"pieces\":[{\"form\":\"constant\","
+                               "\"range\":[0,1]}]}}"),
+                  32, "$.provisions[0].functions.I", "\"unit\" is longer than 31", "unit");
+  expect_too_long(PROV("x", "n", ",\"functions\":{\"@\":{\"variable\":\"L\",\"unit\":\"m\","
+                               "\"result_unit\":\"1\",\"pieces\":[{\"form\":\"constant\","
+                               "\"range\":[0,1]}]}}"),
+                  48, "$.provisions[0].functions.", "a function name longer than 47", "function name");
+  expect_too_long(PROV("x", "n", ",\"parameters\":{\"@\":1}"), 48, "$.provisions[0].parameters.",
+                  "a parameter name longer than 47", "parameter name");
+  /* the longest text that fits is kept whole */
+  char *text = filled(PROV("x", "@", ""), BD_PROV_NOTE - 1);
+  bd_rules *r = bd_rules_alloc();
+  bd_error err;
+  bd_error_init(&err);
+  bd_test_int(bd_rules_parse(r, text, "fits.json", &err), BD_OK, "a note of 4095 characters loads");
+  const bd_provision *p = bd_rules_find(r, "x");
+  bd_test(p && strlen(p->note) == BD_PROV_NOTE - 1, "... and is kept whole");
+  bd_rules_free(r);
+  free(text);
+  /* method-1959.traffic's note (1715 characters, rules/codes/hrb1959.json) was cut at 1023 */
+  p = bd_rules_find(R, "method-1959.traffic");
+  size_t n = p ? strlen(p->note) : 0;
+  bd_test(n > 1023 && strcmp(p->note + n - 29, "the method is not applicable.") == 0,
+          "method-1959.traffic's note is whole (%zu characters)", n);
+}
+
 static void test_negative(void) {
   expect_rules_error("{\"code\":\"X\",\"edition\":\"1\",\"provisions\":[{\"id\":\"x\",\"clause\":\"c\","
                      "\"status\":\"maybe\",\"quantity\":\"I\",\"applies_to\":\"a\",\"note\":\"n\"}]}",
@@ -287,6 +353,7 @@ int main(void) {
   test_resonance_rules();
   test_method1959();
   test_negative();
+  test_too_long();
   test_status();
   test_ids_covered();
   bd_rules_free(r);

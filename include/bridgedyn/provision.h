@@ -29,8 +29,10 @@
 extern "C" {
 #endif
 
+/* Text sizes with the NUL; the rules reader refuses a longer text (rules.h)
+ * instead of cutting it (method-1959.traffic's note has 1715 characters). */
 #define BD_PROV_TEXT 160
-#define BD_PROV_NOTE 1024
+#define BD_PROV_NOTE 4096
 #define BD_PROV_MAX_PIECES 8
 #define BD_PROV_MAX_POINTS 16
 #define BD_PROV_MAX_FUNCTIONS 6

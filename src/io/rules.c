@@ -97,8 +97,24 @@ static bd_status get_string(const cJSON *obj, const char *key, int required,
   }
   if (!cJSON_IsString(it))
     return bd_error_set(err, BD_ERR_RULES, path, "\"%s\" must be a string", key);
+  /* the provision's fields are fixed buffers (provision.h): cut text would
+   * change an id, a unit or a citation without a word */
+  size_t len = strlen(it->valuestring);
+  if (len >= size)
+    return bd_error_set(err, BD_ERR_RULES, path,
+                        "\"%s\" is longer than %zu characters (got %zu): \"%.40s...\"", key,
+                        size - 1, len, it->valuestring);
   snprintf(dst, size, "%s", it->valuestring);
   return BD_OK;
+}
+
+/* A member name that becomes a function or parameter name (fixed buffers). */
+static bd_status check_name(const char *name, size_t size, const char *what, const char *path,
+                            bd_error *err) {
+  if (strlen(name) < size) return BD_OK;
+  return bd_error_set(err, BD_ERR_RULES, path,
+                      "%s name longer than %zu characters (got %zu): \"%.40s...\"", what,
+                      size - 1, strlen(name), name);
 }
 
 static bd_status get_number(const cJSON *obj, const char *key, double *dst,
@@ -231,6 +247,7 @@ static bd_status parse_functions_and_params(const cJSON *js, bd_provision *p,
       if (p->n_functions == BD_PROV_MAX_FUNCTIONS)
         return bd_error_set(err, BD_ERR_RULES, fp, "more than %d functions", BD_PROV_MAX_FUNCTIONS);
       bd_function *f = &p->function[p->n_functions++];
+      if (check_name(it->string, sizeof f->name, "a function", fp, err)) return err->code;
       snprintf(f->name, sizeof f->name, "%s", it->string);
       if (parse_function(it, f, u, fp, err)) return err->code;
     }
@@ -245,6 +262,7 @@ static bd_status parse_functions_and_params(const cJSON *js, bd_provision *p,
       return bd_error_set(err, BD_ERR_RULES, pp, "a parameter must be a finite number");
     if (p->n_params == BD_PROV_MAX_PARAMS)
       return bd_error_set(err, BD_ERR_RULES, pp, "more than %d parameters", BD_PROV_MAX_PARAMS);
+    if (check_name(it->string, sizeof p->param_name[0], "a parameter", pp, err)) return err->code;
     snprintf(p->param_name[p->n_params], sizeof p->param_name[0], "%s", it->string);
     p->param_value[p->n_params++] = it->valuedouble;
   }
@@ -292,6 +310,9 @@ static bd_status parse_document(bd_rules *r, const cJSON *root, const char *name
                                 const bd_units *u, bd_error *err) {
   char code[BD_PROV_TEXT] = "", edition[BD_PROV_TEXT] = "", short_name[32] = "";
   if (!cJSON_IsObject(root)) return bd_error_set(err, BD_ERR_RULES, "$", "a rules file must be a JSON object");
+  if (strlen(name) >= sizeof r->file[0]) /* the results name each provision's file */
+    return bd_error_set(err, BD_ERR_RULES, "$", "the rules file name is longer than %zu characters",
+                        sizeof r->file[0] - 1);
   if (get_string(root, "code", 1, code, sizeof code, "$", err) ||
       get_string(root, "edition", 1, edition, sizeof edition, "$", err) ||
       get_string(root, "short_name", 0, short_name, sizeof short_name, "$", err))
