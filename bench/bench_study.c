@@ -111,11 +111,7 @@ static int bench_interaction(void) {
   bd_study_speed *sp = calloc(nsp, sizeof *sp);
   /* the same model through bd_sim_run */
   bd_model *md = malloc(sizeof *md);
-  *md = *s->dyn;
-  md->bridge = s->bridges[0].bridge;
-  md->n_vehicles = 1;
-  md->vehicles[0] = s->vehicles[0].entry;
-  md->vehicle = s->vehicles[0].forces;
+  bd_study_crossing_model(s, &s->bridges[0].bridge, &s->vehicles[0], 0, md);
   bd_modes_params mp = bd_sim_modes_params(md);
   bd_modes *m = NULL;
   bd_sim_speed *out = calloc(nsp, sizeof *out);

@@ -317,11 +317,7 @@ static void test_default_modes(void) {
   if (!s) return;
   const bd_bridge *b = &s->bridges[0].bridge;
   bd_model *md = malloc(sizeof *md);
-  *md = *s->dyn;
-  md->bridge = *b;
-  md->n_vehicles = 1;
-  md->vehicles[0] = s->vehicles[1].entry;
-  md->vehicle = s->vehicles[1].forces;
+  bd_study_crossing_model(s, b, &s->vehicles[1], 0, md); /* the interaction task's model */
   bd_modes_params mp = bd_sim_modes_params(md);
   size_t n_placeholder = bd_sim_modes_params_for(s->dyn, b).n_modes;
   bd_test_int((int)mp.n_modes, 4, "simulate's rule for the quarter car: 4 modes");

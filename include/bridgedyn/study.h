@@ -234,6 +234,15 @@ typedef struct {
 bd_status bd_study_task_run(const bd_study *s, size_t task, bd_study_result *r,
                             bd_study_speed *speeds);
 
+/* The model of one crossing that the study's tasks run (bd_study_task_run),
+ * into *md (caller's; a bd_model is large, allocate it): s->dyn (the study's
+ * speeds, road and analysis options) with bridge b and the single vehicle sv
+ * (its entry, its static axle loads as md->vehicle), no output sections;
+ * forces = 1: the vehicle forward, as the moving-force runs drive it
+ * (forces = 0: as its entry says). */
+void bd_study_crossing_model(const bd_study *s, const bd_bridge *b, const bd_study_vehicle *sv,
+                             int forces, bd_model *md);
+
 /* The modes solver's parameters on bridge b (one of s's) for every dynamic
  * crossing and moving-force fatigue history of the study on it:
  * analysis.modes when given, else the largest count that the rule of

@@ -242,13 +242,10 @@ static bd_status ws_reserve(study_ws *w, size_t n, bd_error *err) {
   return w->room ? BD_OK : bd_error_set(err, BD_ERR_NOMEM, "bd_study_task_run", "out of memory");
 }
 
-/* The model of one crossing of vehicle sv on bridge b into md: the study's
- * speeds, road and analysis options (study.h) with this bridge and vehicle;
- * moving forces (forces = 1) run forward (study.h), an interaction as the
- * vehicle entry says.  The output sections are not used: they would be one
- * bridge's positions on every bridge of the stock. */
-static void crossing_model(const bd_study *s, const bd_bridge *b, const bd_study_vehicle *sv,
-                           int forces, bd_model *md) {
+/* study.h.  The output sections are not used: they would be one bridge's
+ * positions on every bridge of the stock. */
+void bd_study_crossing_model(const bd_study *s, const bd_bridge *b, const bd_study_vehicle *sv,
+                             int forces, bd_model *md) {
   *md = *s->dyn;
   md->bridge = *b;
   md->n_vehicles = 1;
@@ -263,7 +260,7 @@ static bd_status task_model(study_ws *w, const bd_study *s, const bd_bridge *b,
                             const bd_study_vehicle *sv, int forces, bd_error *err) {
   if (!w->md && !(w->md = malloc(sizeof *w->md)))
     return bd_error_set(err, BD_ERR_NOMEM, "study", "out of memory");
-  crossing_model(s, b, sv, forces, w->md);
+  bd_study_crossing_model(s, b, sv, forces, w->md);
   return BD_OK;
 }
 
@@ -292,7 +289,7 @@ bd_status bd_study_modes_params(const bd_study *s, const bd_bridge *b, bd_modes_
   for (size_t i = 0; i < s->n_vehicles; i++) {
     for (int fat = 0; fat < 2 && !s->vehicles[i].failed; fat++) {
       if (fat ? !fatigue_dyn : !bd_study_n_speeds(s)) continue;
-      crossing_model(s, b, &s->vehicles[i], 0, md);
+      bd_study_crossing_model(s, b, &s->vehicles[i], 0, md);
       if (fat || forces) md->vehicles[0].model = BD_VMODEL_FORCES; /* constant axle loads */
       if (fat) md->speeds = (bd_speeds){1, {s->fatigue_speed}};
       double f = bd_sim_modes_band(md, b).f_limit;
