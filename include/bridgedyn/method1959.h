@@ -238,7 +238,8 @@ double bd_method1959_absorption(double span, const bd_method1959_params *p);
  * checks: invalid input gives NaN or inf (use bd_method1959_effects_closed_form
  * for checked input). */
 
-/* Load-passage frequency n = v / (2 L) [Hz] (v [m/s], L [m]). */
+/* Load-passage frequency n = v / (2 L) [Hz] (v [m/s], L [m]): the one place
+ * of this formula (also the crossing frequency of the modes rule, sim.h). */
 double bd_method1959_load_frequency(double speed, double span);
 /* Damping frequency n_b [Hz] of the paper's damping term 4 pi n_b m dy/dt:
  * exactly n_b = zeta n0 (zeta the modal damping ratio). */

@@ -14,6 +14,7 @@
 
 #include <gsl/gsl_math.h> /* M_PI */
 
+#include "bridgedyn/method1959.h" /* the crossing frequency v / (2 L) */
 #include "bridgedyn/modes.h"
 #include "bridgedyn/vehicle.h"
 
@@ -50,7 +51,7 @@ static void excitation_band(const bd_model *md, const bd_bridge *b, bd_sim_modes
   for (size_t k = 0; k < b->n_spans; k++) l_min = fmin(l_min, b->span[k]);
   c->f_vehicle = w_max / (2.0 * M_PI);
   c->f_road = bd_model_road_is_smooth(md) ? 0.0 : v_max * md->road.params.n_max;
-  c->f_crossing = l_min < HUGE_VAL && l_min > 0.0 ? v_max / (2.0 * l_min) : 0.0;
+  c->f_crossing = l_min < HUGE_VAL && l_min > 0.0 ? bd_method1959_load_frequency(v_max, l_min) : 0.0;
   c->f_band = fmax(c->f_vehicle, fmax(c->f_road, c->f_crossing));
   c->margin = BD_SIM_MODES_MARGIN;
   c->f_limit = c->margin * c->f_band;
