@@ -138,8 +138,10 @@ static void test_library_errors(void) {
   st = bd_vehicle_io_load("tests/data/input/vehicle-bad-tyre.json", &v, NULL, 0, &err);
   bd_test_int(st, BD_ERR_INPUT, "bad library file: BD_ERR_INPUT");
   bd_test_contains(err.file, "vehicle-bad-tyre.json", "bad library file: file '%s'", err.file);
-  bd_test_contains(err.where, "$", "bad library file: where '%s'", err.where);
-  bd_test_contains(err.message, "axles[1].tyre.stiffness: must be > 0 N/m, got -5 N/m",
+  /* the input file's reader: the member's own path (main: "$" and the path in the text) */
+  bd_test_contains(err.where, "$.axles[1].tyre.stiffness", "bad library file: where '%s'",
+                   err.where);
+  bd_test_contains(err.message, "must be > 0 N/m, got -5 N/m",
                    "bad library file: message '%s'", err.message);
   bd_error_init(&err);
   st = bd_vehicle_io_load("tests/data/input/vehicle-bad-key.json", &v, NULL, 0, &err);
@@ -342,8 +344,9 @@ static void test_library_and_general(void) {
   bd_test_int(st, BD_ERR_INPUT, "broken library vehicle: status");
   bd_test_contains(err.file, "tests/data/input/rules/vehicles/broken.json",
                    "broken library vehicle: file '%s'", err.file);
-  bd_test_contains(err.where, "$", "broken library vehicle: where '%s'", err.where);
-  bd_test_contains(err.message, "axles[1].tyre.stiffness: must be > 0 N/m, got -5 N/m",
+  bd_test_contains(err.where, "$.axles[1].tyre.stiffness", "broken library vehicle: where '%s'",
+                   err.where);
+  bd_test_contains(err.message, "must be > 0 N/m, got -5 N/m",
                    "broken library vehicle: message '%s'", err.message);
   t = dq("{" BRIDGE ",'speeds':[1],'vehicle':{'model':'library','id':'truck5-40t'}}");
   bd_error_init(&err);
@@ -482,8 +485,8 @@ static void test_vehicle_errors(void) {
       "library id a number");
   bad("'vehicle':{'model':'general','bodies':[{'mass':'1 t','x_cg':0}],'axles':[{'x':0,"
       "'suspension':{'stiffness':'1 kN/m'},'tyre':{'stiffness':'-5 N/m'}}]}",
-      "$.vehicle", "axles[0].tyre.stiffness: must be > 0 N/m, got -5 N/m",
-      "general: bd_vehicle_check with the JSON path");
+      "$.vehicle.axles[0].tyre.stiffness", "must be > 0 N/m, got -5 N/m",
+      "general: the reader refuses it at its own path");
   bad("'vehicle':{'model':'general','bodies':[{'mass':'1 t','x_cg':0}],'axles':[{'x':0,"
       "'body':1,'suspension':{'stiffness':'1 kN/m'},'tyre':{'rigid':true}}]}",
       "$.vehicle.axles[0].body", "integer in [0, 1), got 1", "general: bad body index");

@@ -1,4 +1,5 @@
-/* input_internal.h - private to the input parser (src/io/input*.c): the parse
+/* input_internal.h - private to the input parser (src/io/input*.c, and
+ * vehicle_io.c for the vehicle files and the general layout): the parse
  * context, JSON paths, the typed getters and the key tables that the parts of
  * the parser share.  Not installed; the public API is bridgedyn/input.h.
  *

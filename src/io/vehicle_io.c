@@ -2,10 +2,11 @@
  *
  * Purpose: one reader for the library files rules/vehicles/<id>.json and for
  * the inline "model": "general" vehicle of an input file.  Method: walk the
- * cJSON tree ("bodies", "axles", "joints"), convert every quantity to SI
- * with units.c, refuse unknown keys, and leave the physical checks (signs,
- * indices, equilibrium of given static loads) to bd_vehicle_check, which the
- * callers run with the JSON path as its `where`.
+ * cJSON tree ("bodies", "axles", "joints") with the input file's reader
+ * (input_internal.h: keys, quantities in SI through units.c, their ranges,
+ * the messages with JSON path, value and unit), and leave the checks across
+ * members (indices, a body's supports, equilibrium of given static loads) to
+ * bd_vehicle_check, which the callers run with the JSON path as its `where`.
  * Ref: [GuptaTraillNash1980] Fig. 3-4 (friction suspension, the library's
  * hs20-44-gupta1980); [GonzalezSchmidt2017] Table 4 (truck5-*).
  */
@@ -20,6 +21,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "input_internal.h"
 #include "vehicle_io_impl.h"
 
 #define BD_VIO_NOTES "description", "comment"
@@ -35,83 +37,19 @@ const char *const bd_vio_keys_joint[] = {"name", "body_a", "body_b", "x", BD_VIO
 const char *const bd_vio_keys_library[] = {"id", "name", "source", "notes", "bodies", "axles",
                                            "joints", BD_VIO_NOTES, NULL};
 
-typedef char vio_path[BD_ERROR_WHERE_MAX];
+/* The input file's reader (input_internal.h) reads these files too, so that
+ * a key, a type or a value is refused with the same message, JSON path,
+ * value and unit in a vehicle file as in an input file.  Only units and err
+ * of the context are used here. */
+typedef bd_in vio;
 
-typedef struct {
-  const bd_units *u;
-  bd_error *err;
-} vio;
-
-static void vio_key(vio_path out, const char *path, const char *key) {
-  int w = snprintf(out, sizeof(vio_path), "%s.%s", path, key);
-  if (w < 0 || (size_t)w >= sizeof(vio_path)) memcpy(out + sizeof(vio_path) - 4, "...", 4);
-}
-
-static void vio_index(vio_path out, const char *path, size_t i) {
-  int w = snprintf(out, sizeof(vio_path), "%s[%zu]", path, i);
-  if (w < 0 || (size_t)w >= sizeof(vio_path)) memcpy(out + sizeof(vio_path) - 4, "...", 4);
-}
-
-static int listed(const char *k, const char *const *keys) {
-  for (size_t i = 0; keys[i]; ++i)
-    if (strcmp(k, keys[i]) == 0) return 1;
-  return 0;
-}
-
-/* j is an object whose keys are all in keys (none repeated). */
-static bd_status vio_object(vio *c, const cJSON *j, const char *path,
-                            const char *const *keys) {
-  if (!cJSON_IsObject(j))
-    return bd_error_set(c->err, BD_ERR_INPUT, path, "expected an object");
-  for (const cJSON *e = j->child; e; e = e->next) {
-    vio_path p;
-    vio_key(p, path, e->string);
-    for (const cJSON *f = j->child; f != e; f = f->next)
-      if (strcmp(f->string, e->string) == 0)
-        return bd_error_set(c->err, BD_ERR_INPUT, p, "key '%s' appears twice", e->string);
-    if (!listed(e->string, keys)) {
-      char list[400] = "";
-      size_t o = 0;
-      for (size_t i = 0; keys[i] && o + 1 < sizeof list; ++i) {
-        int w = snprintf(list + o, sizeof list - o, "%s%s", i ? ", " : "", keys[i]);
-        if (w < 0) break;
-        o += (size_t)w;
-      }
-      return bd_error_set(c->err, BD_ERR_INPUT, p, "unknown key '%s' (expected one of: %s)",
-                          e->string, list);
-    }
-  }
-  return BD_OK;
-}
-
-/* Quantity member in SI; absent: required -> error, else *out unchanged.
- * Signs are bd_vehicle_check's business. */
+/* Quantity member in SI in range r; absent: required -> error, else *out
+ * unchanged.  The ranges are bd_vehicle_check's signs, refused here with the
+ * member's own path (the check repeats them for vehicles built in C). */
 static bd_status vio_quantity(vio *c, const cJSON *obj, const char *path, const char *key,
-                              const char *si, int required, double *out) {
-  const cJSON *j = cJSON_GetObjectItemCaseSensitive(obj, key);
-  if (!j) {
-    if (!required) return BD_OK;
-    return bd_error_set(c->err, BD_ERR_INPUT, path,
-                        "missing required key '%s' (a quantity in %s)", key, si);
-  }
-  vio_path p;
-  vio_key(p, path, key);
-  double v = 0.0;
-  if (cJSON_IsNumber(j)) {
-    if (!isfinite(j->valuedouble))
-      return bd_error_set(c->err, BD_ERR_INPUT, p, "value is not a finite number");
-    v = j->valuedouble;
-  } else if (cJSON_IsString(j)) {
-    bd_status st = bd_units_to_si(c->u, j->valuestring, si, &v, p, c->err);
-    if (st != BD_OK) return st;
-  } else {
-    return bd_error_set(c->err, BD_ERR_INPUT, p,
-                        "expected a number (in %s) or a string \"value unit\"", si);
-  }
-  const bd_quantity_kind *kind = bd_quantity_kind_of(si);
-  if (!bd_plausible(kind, v)) return bd_implausible(c->err, p, v, kind);
-  *out = v;
-  return BD_OK;
+                              const char *si, bd_range r, int required, double *out) {
+  return required ? bd_in_req_quantity(c, obj, path, key, si, r, out)
+                  : bd_in_opt_quantity(c, obj, path, key, si, r, out);
 }
 
 /* Integer member in [0, hi); absent: *out unchanged (or error if required). */
@@ -123,8 +61,8 @@ static bd_status vio_index_member(vio *c, const cJSON *obj, const char *path, co
     return bd_error_set(c->err, BD_ERR_INPUT, path,
                         "missing required key '%s' (a 0-based body index)", key);
   }
-  vio_path p;
-  vio_key(p, path, key);
+  bd_path p;
+  bd_in_path_key(p, path, key);
   double v = cJSON_IsNumber(j) ? j->valuedouble : -1.0;
   if (!cJSON_IsNumber(j) || v != floor(v) || v < 0.0 || v >= (double)hi)
     return bd_error_set(c->err, BD_ERR_INPUT, p,
@@ -137,8 +75,8 @@ static bd_status vio_index_member(vio *c, const cJSON *obj, const char *path, co
 static bd_status vio_text(vio *c, const cJSON *obj, const char *path, const char *key) {
   const cJSON *j = cJSON_GetObjectItemCaseSensitive(obj, key);
   if (!j || cJSON_IsString(j)) return BD_OK;
-  vio_path p;
-  vio_key(p, path, key);
+  bd_path p;
+  bd_in_path_key(p, path, key);
   return bd_error_set(c->err, BD_ERR_INPUT, p, "expected a string");
 }
 
@@ -154,8 +92,8 @@ static bd_status vio_array(vio *c, const cJSON *obj, const char *path, const cha
                         "missing required key '%s' (an array of %zu to %zu objects)", key, lo,
                         hi);
   }
-  vio_path p;
-  vio_key(p, path, key);
+  bd_path p;
+  bd_in_path_key(p, path, key);
   size_t count = cJSON_IsArray(j) ? (size_t)cJSON_GetArraySize(j) : 0;
   if (!cJSON_IsArray(j) || count < lo || count > hi)
     return bd_error_set(c->err, BD_ERR_INPUT, p,
@@ -166,12 +104,13 @@ static bd_status vio_array(vio *c, const cJSON *obj, const char *path, const cha
 }
 
 static bd_status parse_body(vio *c, const cJSON *j, const char *path, bd_vehicle_body *b) {
-  bd_status st = vio_object(c, j, path, bd_vio_keys_body);
+  bd_status st = bd_in_expect_object(c, j, path, bd_vio_keys_body);
   if (st == BD_OK) st = vio_text(c, j, path, "name");
-  if (st == BD_OK) st = vio_quantity(c, j, path, "mass", "kg", 1, &b->mass);
-  if (st == BD_OK) st = vio_quantity(c, j, path, "pitch_inertia", "kg.m2", 0, &b->pitch_inertia);
-  if (st == BD_OK) st = vio_quantity(c, j, path, "x_cg", "m", 1, &b->x_cg);
-  if (st == BD_OK) st = vio_quantity(c, j, path, "h_cg", "m", 0, &b->h_cg);
+  if (st == BD_OK) st = vio_quantity(c, j, path, "mass", "kg", bd_in_range_nonneg, 1, &b->mass);
+  if (st == BD_OK) st = vio_quantity(c, j, path, "pitch_inertia", "kg.m2", bd_in_range_nonneg, 0,
+                                     &b->pitch_inertia);
+  if (st == BD_OK) st = vio_quantity(c, j, path, "x_cg", "m", bd_in_range_any, 1, &b->x_cg);
+  if (st == BD_OK) st = vio_quantity(c, j, path, "h_cg", "m", bd_in_range_any, 0, &b->h_cg);
   return st;
 }
 
@@ -181,12 +120,12 @@ static bd_status parse_suspension(vio *c, const cJSON *axle, const char *path,
   if (!j)
     return bd_error_set(c->err, BD_ERR_INPUT, path,
                         "missing required key 'suspension' ({\"stiffness\", \"damping\"})");
-  vio_path p;
-  vio_key(p, path, "suspension");
-  bd_status st = vio_object(c, j, p, bd_vio_keys_suspension);
-  if (st == BD_OK) st = vio_quantity(c, j, p, "stiffness", "N/m", 1, &s->stiffness);
-  if (st == BD_OK) st = vio_quantity(c, j, p, "damping", "N.s/m", 0, &s->damping);
-  if (st == BD_OK) st = vio_quantity(c, j, p, "friction", "N", 0, &s->friction);
+  bd_path p;
+  bd_in_path_key(p, path, "suspension");
+  bd_status st = bd_in_expect_object(c, j, p, bd_vio_keys_suspension);
+  if (st == BD_OK) st = vio_quantity(c, j, p, "stiffness", "N/m", bd_in_range_positive, 1, &s->stiffness);
+  if (st == BD_OK) st = vio_quantity(c, j, p, "damping", "N.s/m", bd_in_range_nonneg, 0, &s->damping);
+  if (st == BD_OK) st = vio_quantity(c, j, p, "friction", "N", bd_in_range_nonneg, 0, &s->friction);
   return st;
 }
 
@@ -196,44 +135,46 @@ static bd_status parse_tyre(vio *c, const cJSON *axle, const char *path, bd_vehi
     return bd_error_set(c->err, BD_ERR_INPUT, path,
                         "missing required key 'tyre' ({\"stiffness\", \"damping\"} or "
                         "{\"rigid\": true})");
-  vio_path p;
-  vio_key(p, path, "tyre");
-  bd_status st = vio_object(c, j, p, bd_vio_keys_tyre);
+  bd_path p;
+  bd_in_path_key(p, path, "tyre");
+  bd_status st = bd_in_expect_object(c, j, p, bd_vio_keys_tyre);
   if (st != BD_OK) return st;
   const cJSON *r = cJSON_GetObjectItemCaseSensitive(j, "rigid");
   if (r && !cJSON_IsBool(r)) {
-    vio_path q;
-    vio_key(q, p, "rigid");
+    bd_path q;
+    bd_in_path_key(q, p, "rigid");
     return bd_error_set(c->err, BD_ERR_INPUT, q, "expected true or false");
   }
   t->rigid = r && cJSON_IsTrue(r);
-  st = vio_quantity(c, j, p, "stiffness", "N/m", !t->rigid, &t->stiffness);
-  if (st == BD_OK) st = vio_quantity(c, j, p, "damping", "N.s/m", 0, &t->damping);
+  st = vio_quantity(c, j, p, "stiffness", "N/m", bd_in_range_positive, !t->rigid,
+                    &t->stiffness);
+  if (st == BD_OK) st = vio_quantity(c, j, p, "damping", "N.s/m", bd_in_range_nonneg, 0, &t->damping);
   return st;
 }
 
 static bd_status parse_axle(vio *c, const cJSON *j, const char *path, bd_vehicle *v,
                             size_t i) {
   bd_vehicle_axle *a = &v->axle[i];
-  bd_status st = vio_object(c, j, path, bd_vio_keys_axle);
+  bd_status st = bd_in_expect_object(c, j, path, bd_vio_keys_axle);
   if (st == BD_OK) st = vio_text(c, j, path, "name");
-  if (st == BD_OK) st = vio_quantity(c, j, path, "x", "m", 1, &a->x);
-  if (st == BD_OK) st = vio_quantity(c, j, path, "mass", "kg", 0, &a->mass);
+  if (st == BD_OK) st = vio_quantity(c, j, path, "x", "m", bd_in_range_nonneg, 1, &a->x);
+  if (st == BD_OK) st = vio_quantity(c, j, path, "mass", "kg", bd_in_range_nonneg, 0, &a->mass);
   if (st == BD_OK) st = vio_index_member(c, j, path, "body", v->n_bodies, 0, &a->body);
   /* no bodies ("bodies": []): constant forces, no suspension or tyre */
   if (st == BD_OK && v->n_bodies > 0) st = parse_suspension(c, j, path, &v->suspension[i]);
   if (st == BD_OK && v->n_bodies > 0) st = parse_tyre(c, j, path, &v->tyre[i]);
-  if (st == BD_OK) st = vio_quantity(c, j, path, "static_load", "N", 0, &v->static_load[i]);
+  if (st == BD_OK) st = vio_quantity(c, j, path, "static_load", "N", bd_in_range_nonneg, 0,
+                                     &v->static_load[i]);
   return st;
 }
 
 static bd_status parse_joint(vio *c, const cJSON *j, const char *path, bd_vehicle *v,
                              bd_vehicle_joint *J) {
-  bd_status st = vio_object(c, j, path, bd_vio_keys_joint);
+  bd_status st = bd_in_expect_object(c, j, path, bd_vio_keys_joint);
   if (st == BD_OK) st = vio_text(c, j, path, "name");
   if (st == BD_OK) st = vio_index_member(c, j, path, "body_a", v->n_bodies, 1, &J->body_a);
   if (st == BD_OK) st = vio_index_member(c, j, path, "body_b", v->n_bodies, 1, &J->body_b);
-  if (st == BD_OK) st = vio_quantity(c, j, path, "x", "m", 1, &J->x);
+  if (st == BD_OK) st = vio_quantity(c, j, path, "x", "m", bd_in_range_any, 1, &J->x);
   return st;
 }
 
@@ -255,7 +196,7 @@ static bd_status static_loads_all_or_none(vio *c, const cJSON *axles, const char
 
 bd_status bd_vio_parse_layout(const cJSON *j, const char *path, const bd_units *u,
                               bd_vehicle *out, bd_error *err) {
-  vio c = {u, err};
+  vio c = {.units = u, .err = err};
   char name[BD_VEHICLE_NAME_MAX];
   memcpy(name, out->name, sizeof name);
   *out = bd_vehicle_empty();
@@ -266,27 +207,27 @@ bd_status bd_vio_parse_layout(const cJSON *j, const char *path, const bd_units *
   size_t lo = cJSON_GetObjectItemCaseSensitive(j, "bodies") ? 0 : 1;
   bd_status st = vio_array(&c, j, path, "bodies", lo, BD_VEHICLE_MAX_BODIES, &arr, &n);
   out->n_bodies = n;
-  vio_path ap, p;
-  vio_key(ap, path, "bodies");
+  bd_path ap, p;
+  bd_in_path_key(ap, path, "bodies");
   for (size_t i = 0; st == BD_OK && i < n; ++i) {
-    vio_index(p, ap, i);
+    bd_in_path_index(p, ap, i);
     st = parse_body(&c, cJSON_GetArrayItem(arr, (int)i), p, &out->body[i]);
   }
   if (st == BD_OK) st = vio_array(&c, j, path, "axles", 1, BD_VEHICLE_MAX_AXLES, &arr, &n);
   if (st != BD_OK) return st;
   out->n_axles = n;
-  vio_key(ap, path, "axles");
+  bd_in_path_key(ap, path, "axles");
   for (size_t i = 0; st == BD_OK && i < n; ++i) {
-    vio_index(p, ap, i);
+    bd_in_path_index(p, ap, i);
     st = parse_axle(&c, cJSON_GetArrayItem(arr, (int)i), p, out, i);
   }
   if (st == BD_OK) st = static_loads_all_or_none(&c, arr, ap, out);
   if (st == BD_OK) st = vio_array(&c, j, path, "joints", 0, BD_VEHICLE_MAX_JOINTS, &arr, &n);
   if (st != BD_OK) return st;
   out->n_joints = n;
-  vio_key(ap, path, "joints");
+  bd_in_path_key(ap, path, "joints");
   for (size_t i = 0; st == BD_OK && i < n; ++i) {
-    vio_index(p, ap, i);
+    bd_in_path_index(p, ap, i);
     st = parse_joint(&c, cJSON_GetArrayItem(arr, (int)i), p, out, &out->joint[i]);
   }
   return st;
@@ -316,7 +257,7 @@ static void file_stem(const char *path, char *stem, size_t size) {
 
 static bd_status parse_library(vio *c, const cJSON *root, const char *path, bd_vehicle *out,
                                char *name, size_t name_size) {
-  bd_status st = vio_object(c, root, "$", bd_vio_keys_library);
+  bd_status st = bd_in_expect_object(c, root, "$", bd_vio_keys_library);
   if (st == BD_OK) st = vio_text(c, root, "$", "id");
   if (st == BD_OK) st = vio_text(c, root, "$", "name");
   if (st == BD_OK) st = vio_text(c, root, "$", "source");
@@ -333,7 +274,7 @@ static bd_status parse_library(vio *c, const cJSON *root, const char *path, bd_v
   *out = bd_vehicle_empty();
   snprintf(out->name, sizeof out->name, "%.*s", (int)(sizeof out->name - 1), label);
   if (name && name_size) snprintf(name, name_size, "%s", label);
-  st = bd_vio_parse_layout(root, "$", c->u, out, c->err);
+  st = bd_vio_parse_layout(root, "$", c->units, out, c->err);
   if (st == BD_OK) st = bd_vehicle_check(out, "$", c->err);
   return st;
 }
@@ -357,7 +298,7 @@ bd_status bd_vio_load_file(const char *path, const bd_units *u, bd_vehicle *out,
       st = bd_error_set(err, BD_ERR_INPUT, "", "JSON syntax error on line %zu", line);
     }
   }
-  vio c = {u, err};
+  vio c = {.units = u, .err = err};
   if (st == BD_OK) st = parse_library(&c, root, path, out, name, name_size);
   cJSON_Delete(root);
   free(text);

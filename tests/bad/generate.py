@@ -246,6 +246,29 @@ def main():
             "$.vehicle.roll_inertia", why)
     add("roll-inertia-forces", mutate(base, "$.vehicle.roll_inertia", "1e4 kg m^2"),
         "roll_inertia", "a roll inertia on constant forces (no body)")
+    # the general layout (and the library files, the same reader): a negative, a zero where
+    # it must be positive, a non-finite value, each refused at its own path with its unit
+    ranged = [("$.vehicle.bodies[0].mass", "-16400 kg"),
+              ("$.vehicle.bodies[0].pitch_inertia", "-6e4 kg m^2"),
+              ("$.vehicle.axles[0].x", "-1 m"), ("$.vehicle.axles[1].mass", "-1000 kg"),
+              ("$.vehicle.axles[0].suspension.stiffness", "-300 kN/m"),
+              ("$.vehicle.axles[0].suspension.damping", "-8 kN s/m"),
+              ("$.vehicle.axles[1].suspension.friction", "-1 kN"),
+              ("$.vehicle.axles[0].tyre.stiffness", "-1750 kN/m"),
+              ("$.vehicle.axles[1].tyre.damping", "-6 kN s/m")]
+    for path, value in ranged:
+        add("range-negative-%s" % slug(path), mutate(gen, path, value), path,
+            "%s negative (%s)" % (path, value))
+    for path in ("$.vehicle.axles[0].suspension.stiffness", "$.vehicle.axles[1].tyre.stiffness"):
+        add("range-zero-%s" % slug(path), mutate(gen, path, "0 kN/m"), path, "%s zero" % path)
+    for path in ("$.vehicle.bodies[0].mass", "$.vehicle.bodies[0].x_cg",
+                 "$.vehicle.axles[0].tyre.stiffness"):
+        text = json.dumps(mutate(gen, path, 1.5e300)).encode().replace(b"1.5e+300", b"1e999")
+        add("nonfinite-%s" % slug(path), text, path, "%s = 1e999 (infinity)" % path)
+    loads = mutate(gen, "$.vehicle.axles[0].static_load", "-50 kN")
+    add("range-negative-%s" % slug("$.vehicle.axles[0].static_load"),
+        mutate(loads, "$.vehicle.axles[1].static_load", "120 kN"),
+        "$.vehicle.axles[0].static_load", "a negative static load")
     # work and memory over the budget: refused before the run with the estimate and keys
     add("range-steps-per-crossing-1e8", mutate(base, "$.analysis.steps_per_crossing", 1e8),
         "$.analysis.steps_per_crossing", "analysis.steps_per_crossing 1e8 (the old maximum)")
