@@ -21,6 +21,7 @@
  */
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_math.h>
+#include <gsl/gsl_sf_log.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -372,7 +373,36 @@ static void test_input(void) {
   bd_job_free(j);
 }
 
+/* bd_job_open turns GSL's aborting default handler off (job.h) and keeps a
+ * program's own; main turned nothing off before (a library caller such as
+ * the Python package got abort() on any GSL error). */
+static int own_calls;
+static void own_handler(const char *reason, const char *file, int line, int gsl_errno) {
+  (void)reason, (void)file, (void)line, (void)gsl_errno;
+  own_calls++;
+}
+
+static void test_gsl_handler(void) {
+  bd_error err;
+  bd_status st;
+  gsl_set_error_handler(NULL); /* GSL's default: abort */
+  bd_job *j = open_job("examples/slab-20m.json", NULL, &err, &st);
+  bd_job_free(j);
+  gsl_error_handler_t *h = gsl_set_error_handler(NULL);
+  gsl_set_error_handler(h);
+  bd_test(h != NULL, "bd_job_open turned GSL's aborting default handler off");
+  if (h) { /* a GSL error now returns its status (with the default: abort) */
+    gsl_sf_result r;
+    bd_test_int(gsl_sf_log_e(-1.0, &r), GSL_EDOM, "... a GSL error returns its status");
+  }
+  gsl_set_error_handler(own_handler);
+  j = open_job("examples/slab-20m.json", NULL, &err, &st);
+  bd_job_free(j);
+  bd_test(gsl_set_error_handler_off() == own_handler, "a program's own GSL handler is kept");
+}
+
 int main(void) {
+  test_gsl_handler();
   gsl_set_error_handler_off();
   test_loaded_frequency();
   test_vc2();

@@ -25,6 +25,16 @@
  * accessors are owned by the job and live until bd_job_free.
  * Threads: a job is used from one thread; its runs are parallel inside
  * (OpenMP, bd_job_options.threads) and deterministic for any thread count.
+ * GSL errors: the library checks the status of every GSL call and returns
+ * BD_ERR_NUMERICAL (error.h), but GSL's default error handler aborts the
+ * process before the call returns.  bd_job_open therefore turns that
+ * default off (gsl_set_error_handler_off) when the program has installed
+ * no handler of its own; a program's own handler is kept (it is
+ * process-global state: the library replaces only GSL's abort, which no
+ * program calling a library that returns errors can want).  A program that
+ * calls the core API without a job (bridge.h, modes.h, sim.h, study.h, ...)
+ * calls gsl_set_error_handler_off() itself once, before its threads start,
+ * as the CLI does.
  * Layer: io (the only layer that reads files).
  */
 #ifndef BRIDGEDYN_JOB_H
@@ -68,7 +78,8 @@ typedef struct {
 
 bd_job_options bd_job_options_default(void);
 
-/* Read the units database, the input file and the rules.  Errors: those of
+/* Read the units database, the input file and the rules; turns GSL's
+ * aborting default error handler off (see the top).  Errors: those of
  * bd_units_alloc, bd_input_load_opts (BD_ERR_INPUT, BD_ERR_IO) and
  * bd_rules_load_units (BD_ERR_RULES); BD_ERR_NOMEM. */
 bd_status bd_job_open(const char *input, const bd_job_options *o, bd_job **out, bd_error *err);
