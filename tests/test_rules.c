@@ -169,15 +169,23 @@ static void test_method1959(void) {
   bd_test_abs(param("method-1959.loading-hl93", "tandem_axle_kip"), 25, 0, "method-1959.loading-hl93 tandem 2 x 25 kip");
 }
 
-static void expect_rules_error(const char *text, const char *path_part, const char *what) {
+/* text refused with BD_ERR_RULES at path_part, naming the file (and holding
+ * message_part when not NULL). */
+static void expect_rules_message(const char *text, const char *path_part,
+                                 const char *message_part, const char *what) {
   bd_rules *r = bd_rules_alloc();
   bd_error err;
   bd_error_init(&err);
   bd_status st = bd_rules_parse(r, text, "bad.json", &err);
   bd_test_int(st, BD_ERR_RULES, "rules error status: %s", what);
   bd_test_contains(err.where, path_part, "rules error path: %s", what);
+  if (message_part) bd_test_contains(err.message, message_part, "rules error message: %s", what);
   bd_test_contains(err.file, "bad.json", "rules error file: %s", what);
   bd_rules_free(r);
+}
+
+static void expect_rules_error(const char *text, const char *path_part, const char *what) {
+  expect_rules_message(text, path_part, NULL, what);
 }
 
 /* A text longer than its field (provision.h) is refused with the key, the
@@ -196,15 +204,7 @@ static char *filled(const char *text, size_t len) {
 static void expect_too_long(const char *text, size_t len, const char *path_part,
                             const char *message_part, const char *what) {
   char *t = filled(text, len);
-  bd_rules *r = bd_rules_alloc();
-  bd_error err;
-  bd_error_init(&err);
-  bd_status st = bd_rules_parse(r, t, "long.json", &err);
-  bd_test_int(st, BD_ERR_RULES, "too long %s: refused", what);
-  bd_test_contains(err.where, path_part, "too long %s: path", what);
-  bd_test_contains(err.message, message_part, "too long %s: message", what);
-  bd_test_contains(err.file, "long.json", "too long %s: the rules file", what);
-  bd_rules_free(r);
+  expect_rules_message(t, path_part, message_part, what);
   free(t);
 }
 
