@@ -88,7 +88,7 @@ static void free_state(bd_response *r) {
   free(r->st_rmin);
   free(r->veh);
   free(r->pk.buf);
-  free(r->pk.flags);
+  free(r->pk.state);
   free(r->pk.cand);
 }
 
@@ -125,23 +125,18 @@ static bd_status alloc_state(bd_response *r) {
   r->st_rmax = calloc(nsup, sizeof *r->st_rmax);
   r->st_rmin = calloc(nsup, sizeof *r->st_rmin);
   size_t np = 2 * ns + nsup; /* peak points: deflection, moment, reaction */
-  r->pk.buf = calloc(5 * np, sizeof *r->pk.buf);
-  r->pk.flags = calloc(3 * np, 1);
+  r->pk.buf = calloc(3 * np + 2 * r->np_pad, sizeof *r->pk.buf);
+  r->pk.state = calloc(np, 1);
   if (r->pk.buf) {
     r->pk.dyn = r->pk.buf;
-    r->pk.dnew = r->pk.dyn + np;
-    r->pk.v0 = r->pk.dnew + np;
+    r->pk.dnew = r->pk.dyn + r->np_pad;
+    r->pk.v0 = r->pk.dnew + r->np_pad;
     r->pk.v1 = r->pk.v0 + np;
     r->pk.v2 = r->pk.v1 + np;
   }
-  if (r->pk.flags) {
-    r->pk.rough = r->pk.flags;
-    r->pk.kink = r->pk.flags + np;
-    r->pk.rise = (signed char *)(r->pk.flags + 2 * np);
-  }
   r->pk.cand = malloc(np * sizeof *r->pk.cand);
   return (r->phi_buf && r->dq && r->acc && r->il_buf && r->tr_w && r->st_wmax && r->st_mmax && r->st_mmin && r->st_rmax && r->st_rmin &&
-          r->pk.buf && r->pk.flags && r->pk.cand)
+          r->pk.buf && r->pk.state && r->pk.cand)
              ? BD_OK
              : BD_ERR_NOMEM;
 }
@@ -194,9 +189,9 @@ static bd_status modal_reactions(bd_response *r, bd_error *err) {
 }
 
 /* The modal responses per unit modal coordinate at every point, mode-major
- * (modal_t): deflection phi_i(x_s), moment -EI phi_i''(x_s), reaction r_ik. */
+ * (modal_t, rows of np_pad): deflection phi_i(x_s), moment -EI phi_i''(x_s), reaction r_ik. */
 static void modal_table(bd_response *r) {
-  size_t nm = r->nm, ns = r->ns, np = r->np;
+  size_t nm = r->nm, ns = r->ns, np = r->np_pad;
   for (size_t s = 0; s < ns; s++) {
     bd_modes_eval(r->m, r->x[s], r->phi_buf, NULL, NULL);
     for (size_t i = 0; i < nm; i++) r->modal_t[i * np + s] = r->phi_buf[i];
@@ -217,7 +212,8 @@ static bd_status alloc_tables(bd_response *r, size_t cap) {
 
 static bd_status alloc_section_tables(bd_response *r) {
   r->np = 2 * r->ns + r->nsup;
-  r->modal_t = malloc(r->nm * r->np * sizeof *r->modal_t);
+  r->np_pad = (r->np + BD_RESPONSE_MODAL_BLOCK - 1) / BD_RESPONSE_MODAL_BLOCK * BD_RESPONSE_MODAL_BLOCK;
+  r->modal_t = calloc(r->nm * r->np_pad, sizeof *r->modal_t); /* the padding stays 0 */
   return (r->modal_t && alloc_state(r) == BD_OK) ? BD_OK : BD_ERR_NOMEM;
 }
 
@@ -323,7 +319,7 @@ bd_status bd_response_clone(const bd_response *src, bd_response **out, bd_error 
   r->tr_w = r->tr_m = r->tr_r = NULL;
   r->st_wmax = r->st_mmax = r->st_mmin = r->st_rmax = r->st_rmin = r->veh = NULL;
   r->pk.buf = NULL;
-  r->pk.flags = NULL;
+  r->pk.state = NULL;
   r->pk.cand = NULL;
   r->veh_n = 0;
   r->veh_valid = 0;

@@ -31,24 +31,28 @@ typedef struct {
   double max, t_max, min, t_min;
 } bd_track;
 
+/* Points per block of the record's modal sum (response_record.c). */
+#define BD_RESPONSE_MODAL_BLOCK 8
+
 /* Peaks between samples (bd_response_record): the last recorded instant,
  * per point the dynamic part and the total there and one sample before, and
- * whether that last interval had a kink at the point (or was not refined). */
+ * the state of the last interval at the point (BD_PEAK_ROUGH: it had a
+ * kink, or was not refined; else the sign of its rise). */
 #define BD_RESPONSE_PEAK_FORCES 64 /* more forces than this: samples only */
+#define BD_PEAK_ROUGH 2            /* state: no smooth peak can end this interval */
 typedef struct {
   double t1, t2;                 /* last and previous recorded times [s] */
   size_t nf;                     /* forces at t1 */
   double x1[BD_RESPONSE_PEAK_FORCES], f1[BD_RESPONSE_PEAK_FORCES];
   double *buf;                   /* the allocation of the five arrays below */
-  double *dyn, *dnew;            /* dynamic part at t1 and at t: w[ns], m[ns], r[nsup] */
+  double *dyn, *dnew;            /* dynamic part at t1 and at t: w[ns], m[ns], r[nsup]
+                                  * (np_pad entries each) */
   double *v0, *v1, *v2;          /* totals at t, t1, t2 (same layout; rotated) */
-  unsigned char *flags;          /* the allocation of rough, kink and rise */
-  unsigned char *rough;          /* (t2, t1) had a kink at the point, or was not refined */
-  unsigned char *kink;           /* work: (t1, t) has a kink at the point (swapped with
-                                  * rough after a refinement) */
-  signed char *rise;             /* sign of the last difference, v(t) - v(t1) (-1, 0,
-                                  * +1; written while recording t when
-                                  * bd_response_peak_ok) */
+  signed char *state;            /* per point, of the interval that ends at the last
+                                  * recorded instant: -1, 0, +1 the sign of its rise
+                                  * v(t1) - v(t2) (written while recording), or
+                                  * BD_PEAK_ROUGH (written by the refinement: a kink
+                                  * at the point, or the instant not refined) */
   size_t *cand, n_cand;          /* work (np allocation): the points whose sample at
                                   * t1 is an extreme of the last three, found while
                                   * recording t, ascending */
@@ -69,7 +73,9 @@ struct bd_response {
   bd_influence *il_w, *il_m, *il_r;
   size_t np;       /* points: ns deflections, ns moments, nsup reactions */
   double *reac_s;  /* nsup x nm modal reactions [N per unit q] */
-  double *modal_t; /* nm x np: mode i's response at point p, modal_t[i * np + p]
+  size_t np_pad;   /* np rounded up to a multiple of BD_RESPONSE_MODAL_BLOCK: the rows of
+                    * modal_t, zero past np, so that the modal sum runs in whole blocks */
+  double *modal_t; /* nm x np_pad: mode i's response at point p, modal_t[i * np_pad + p]
                     * (deflection [kg^-1/2], moment, reaction per unit q); mode-major
                     * so that the record's sum over the modes runs along the points */
   double *inv_w2;  /* nm: 1/w_i^2 [s^2] */

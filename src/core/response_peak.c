@@ -42,7 +42,7 @@ static void track_between(bd_response *r, size_t p, double value_static, double 
   const bd_peak *pk = &r->pk;
   double dyn = pk->dyn[p] + th * (pk->dnew[p] - pk->dyn[p]);
   bd_response_track(point_track(r, p), value_static + dyn, pk->t1 + th * (t - pk->t1));
-  r->pk.kink[p] = 1;
+  r->pk.state[p] = BD_PEAK_ROUGH;
 }
 
 /* Force j moved from x0 to x1 in (t1, t]: the kinks it made. */
@@ -70,7 +70,7 @@ static void force_kinks(bd_response *r, double t, size_t j, size_t nf, const dou
     track_between(r, 2 * ns + sup, static_between(r, r->il_r, k, th, nf, x, f, j, xs), th, t);
   }
   if ((x0 < 0.0) != (x1 < 0.0) || (x0 > r->length) != (x1 > r->length))
-    memset(r->pk.kink, 1, 2 * ns + r->nsup); /* entry or exit: no smooth interval */
+    memset(r->pk.state, BD_PEAK_ROUGH, 2 * ns + r->nsup); /* entry or exit: no smooth interval */
 }
 
 /* Vertex of the parabola through the last three samples at point p (the
@@ -90,21 +90,17 @@ void bd_response_peak_refine(bd_response *r, double t, size_t nf, const double *
   bd_peak *pk = &r->pk;
   size_t ns = r->ns, np = 2 * ns + r->nsup;
   if (bd_response_peak_ok(r, t, nf)) {
-    memset(pk->kink, 0, np);
     for (size_t j = 0; j < nf; j++) force_kinks(r, t, j, nf, x, f);
     /* the candidates (found by the record, ascending) whose two intervals
      * had no kink: the vertex of their parabola */
     for (size_t k = 0; k < pk->n_cand; k++) {
       size_t p = pk->cand[k];
-      if (pk->kink[p]) continue;
+      if (pk->state[p] == BD_PEAK_ROUGH) continue;
       double d2 = pk->v1[p] - pk->v2[p], d0 = pk->v1[p] - pk->v0[p];
       smooth_peak(r, p, t, (d2 >= 0.0) & (d0 >= 0.0));
     }
-    unsigned char *tk = pk->rough; /* this interval's kinks are the next one's roughness */
-    pk->rough = pk->kink;
-    pk->kink = tk;
   } else {
-    memset(pk->rough, 1, np);
+    memset(pk->state, BD_PEAK_ROUGH, np);
   }
   double *tmp = pk->v2; /* rotate: t1 -> t2, t -> t1 */
   pk->v2 = pk->v1;

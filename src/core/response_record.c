@@ -115,13 +115,14 @@ static void static_part(bd_response *r, size_t n_forces, const double *x_force,
   static_sweep(r, m0, w0, wl, v, lin);
 }
 
-/* dn[p] = sum_i tab[i np + p] dq[i], i ascending: per point the order of a
- * dot product, eight points at a time (independent accumulators, which the
- * compiler keeps in vector registers; one load of dq[i] serves eight). */
+/* dn[p] = sum_i tab[i np + p] dq[i], i ascending, for p < np (a multiple of
+ * BD_RESPONSE_MODAL_BLOCK, 8): per point the order of a dot product, eight
+ * points at a time (independent accumulators, which the compiler keeps in
+ * vector registers; one load of dq[i] serves eight). */
+_Static_assert(BD_RESPONSE_MODAL_BLOCK == 8, "modal_sum takes eight points at a time");
 static void modal_sum(const double *restrict tab, const double *restrict dq, size_t nm,
                       size_t np, double *restrict dn) {
-  size_t p = 0;
-  for (; p + 8 <= np; p += 8) {
+  for (size_t p = 0; p < np; p += 8) {
     double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0, a4 = 0.0, a5 = 0.0, a6 = 0.0, a7 = 0.0;
     for (size_t i = 0; i < nm; i++) {
       const double *row = tab + i * np + p, d = dq[i];
@@ -144,25 +145,6 @@ static void modal_sum(const double *restrict tab, const double *restrict dq, siz
     o[6] = a6;
     o[7] = a7;
   }
-  for (; p + 4 <= np; p += 4) {
-    double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
-    for (size_t i = 0; i < nm; i++) {
-      const double *row = tab + i * np + p, d = dq[i];
-      a0 += row[0] * d;
-      a1 += row[1] * d;
-      a2 += row[2] * d;
-      a3 += row[3] * d;
-    }
-    dn[p] = a0;
-    dn[p + 1] = a1;
-    dn[p + 2] = a2;
-    dn[p + 3] = a3;
-  }
-  for (; p < np; p++) {
-    double a = 0.0;
-    for (size_t i = 0; i < nm; i++) a += tab[i * np + p] * dq[i];
-    dn[p] = a;
-  }
 }
 
 /* One point of an instant that refines (bd_response_peak_ok): the total vp
@@ -171,40 +153,41 @@ static void modal_sum(const double *restrict tab, const double *restrict dq, siz
  * extreme of the last three, i.e. the differences d2 = v(t1) - v(t2) and
  * d0 = v(t1) - v(t) both >= 0 or both <= 0, not both 0 (flat: the parabola
  * c = 0, which the refinement rejects).  With the sign of the rise
- * s = sign(v(t) - v(t1)) = -sign(d0), and rise[p] the last step's (the sign
- * of -d2: a - b = -(b - a) in floating point), that is s != rise[p].  The
- * last step was refined wherever pk->rough is 0, so rise is current there.
- * The running maximum holds v(t1) (recorded last step), so a fall (s < 0)
- * cannot raise it and a rise cannot lower the minimum: one comparison in
- * the common case (both where s = 0: equal, or a NaN, never in a valid run,
- * which makes a candidate whose refinement tracks nothing).  Returns the
- * new count of candidates (cand[nc] is written in any case: it has room for
- * every point). */
+ * s = sign(v(t) - v(t1)) = -sign(d0) and the last interval's st (the sign of
+ * -d2, as a - b = -(b - a) in floating point, or BD_PEAK_ROUGH), that is
+ * st != s and st not rough: st <= 0 for a rise, st 0 or 1 for a fall, st odd
+ * (-1 or 1) when level.  The running maximum holds v(t1) (recorded last
+ * step), so a fall cannot raise it and a rise cannot lower the minimum: one
+ * comparison in the common case (both when level: equal, or a NaN, never in
+ * a valid run, which makes a candidate whose refinement tracks nothing).  Returns the new count of
+ * candidates (cand[nc] is written in any case: it has room for every
+ * point). */
 static inline size_t record_point(bd_track *restrict tr, bd_peak *restrict pk, size_t p,
                                   double vp, double t, size_t nc) {
   double u = pk->v1[p];
+  int st = pk->state[p], c;
   pk->v0[p] = vp;
-  int s;
+  pk->cand[nc] = p;
   if (vp > u) {
-    s = 1;
+    pk->state[p] = 1;
+    c = st <= 0;
     if (vp > tr->max) {
       tr->max = vp;
       tr->t_max = t;
     }
   } else if (vp < u) {
-    s = -1;
+    pk->state[p] = -1;
+    c = (unsigned)st <= 1u;
     if (vp < tr->min) {
       tr->min = vp;
       tr->t_min = t;
     }
   } else {
-    s = 0;
+    pk->state[p] = 0;
+    c = st & 1;
     bd_response_track(tr, vp, t);
   }
-  pk->cand[nc] = p;
-  nc += (size_t)(!pk->rough[p] & (s != pk->rise[p]));
-  pk->rise[p] = (signed char)s;
-  return nc;
+  return nc + (size_t)c;
 }
 
 void bd_response_record(bd_response *r, double t, const double *q, size_t n_forces,
@@ -226,7 +209,7 @@ void bd_response_record_phi(bd_response *r, double t, const double *q, size_t n_
   double *v = pk->v0, *dn = pk->dnew, lin[2] = {0.0, 0.0};
   memcpy(r->dq, q, nm * sizeof *q);
   static_part(r, n_forces, x_force, force, phi, v, lin);
-  modal_sum(r->modal_t, r->dq, nm, np, dn);
+  modal_sum(r->modal_t, r->dq, nm, r->np_pad, dn);
   int ok = bd_response_peak_ok(r, t, n_forces);
   size_t p0 = 0, nc = 0;
   if (r->uniform_ei) { /* the deflections with their linear part (static_sweep) */
