@@ -206,7 +206,9 @@ typedef struct {
   int multirate;              /* exact modal, per-vehicle solver, two or more
                                  vehicles and no history callback only.  1
                                  (default): while the bridge is loaded, a
-                                 vehicle wholly off it (not braking) is
+                                 vehicle wholly off it (not braking, no
+                                 rigid tyre: its landings are impacts whose
+                                 bounces follow the step) is
                                  advanced on its own clock at the approach
                                  step (the vehicle rule) instead of the
                                  bridge step, and rejoins the common time at

@@ -53,6 +53,17 @@ void bd_vbi_multirate_free(bd_vbi_multirate *mr) {
   free(mr);
 }
 
+/* A rigid tyre lands with an impact (a constraint that starts to act, the
+ * rates projected): how its bounces go depends on the step, measured 5 % on
+ * a DAF of the rigid sprung masses of test_vbi_exact.c at the vehicle step,
+ * so such a vehicle stays on the common clock, as a braking one (its speed
+ * and stop belong to the common clock). */
+static int has_rigid_tyre(const bd_vehicle *v) {
+  for (size_t j = 0; j < v->n_axles; j++)
+    if (v->tyre[j].rigid) return 1;
+  return 0;
+}
+
 bd_status bd_vbi_multirate_alloc(const ws_t *w, const bd_structure *br, const bd_road *road,
                                  const bd_vbi_vehicle *veh, int has_hist, double dt_app,
                                  bd_vbi_multirate **out, bd_error *err) {
@@ -73,7 +84,7 @@ bd_status bd_vbi_multirate_alloc(const ws_t *w, const bd_structure *br, const bd
     while (f < w->nfric && w->con[w->fr[f].c].veh == k) f++;
     o->nf = f - o->f0;
     o->nd = vehicle_dof_end(w, k) - w->veh[k].dof0;
-    if (veh[k].braking) continue; /* its speed and stop belong to the common clock */
+    if (veh[k].braking || has_rigid_tyre(&veh[k].vehicle)) continue;
     st = bd_vbi_ws_setup(&o->w, br, road, &veh[k], 1, p, err);
     o->used = st == BD_OK;
   }
