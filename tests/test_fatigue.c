@@ -131,6 +131,19 @@ static void test_bad_rules(void) {
   bd_test_contains(err.where, "$.families[0].categories[0].stress_range", "bad unit: path %s",
                    err.where);
   bd_test_contains(err.file, "bad.json", "bad unit: file %s", err.file);
+  /* a text longer than its field is refused, not cut (main cut "to-verify-x..." to 15
+   * characters and an id silently) */
+  bd_error_init(&err);
+  const char *txt3 =
+      "{\"code\":\"X\",\"edition\":\"1\",\"families\":[{\"id\":\"x\",\"clause\":\"1\","
+      "\"status\":\"reported\",\"note\":\"n\",\"reference_cycles\":2e6,"
+      "\"segments\":[{\"slope\":3}],\"beyond_last\":\"continue\",\"stress_unit\":"
+      "\"megapascals-and-a-very-long-name\","
+      "\"categories\":[{\"name\":\"1\",\"stress_range\":\"1 MPa\"}]}]}";
+  bd_test_int(bd_sn_parse(s, txt3, "bad.json", &err), BD_ERR_RULES, "a too long stress_unit");
+  bd_test_contains(err.message, "\"stress_unit\" is longer than 31 characters (got 32)",
+                   "too long: message %s", err.message);
+  bd_test_contains(err.where, "$.families[0]", "too long: path %s", err.where);
   bd_sn_free(s);
 }
 

@@ -118,6 +118,8 @@ void bd_plausibility_convergence(const bd_sim_summary *sum, bd_warnings *ws);
  * step, "raise analysis.steps_per_crossing" (sum->convergence_per_crossing)
  * or "reduce analysis.dt" (a static string; the warning and the CLI line). */
 const char *bd_plausibility_dt_advice(const bd_sim_summary *sum);
+/* ... and when the 2n-modes check fails (the warning and the CLI line). */
+#define BD_PLAUS_MODES_ADVICE "raise analysis.modes"
 
 /* A DAF beyond the largest code factor `code_max` (0: none known) and beyond
  * BD_PLAUS_DAF_MAX; `what` names it ("characteristic moment DAF"). */

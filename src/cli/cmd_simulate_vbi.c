@@ -48,7 +48,7 @@ void cli_print_convergence(const bd_sim_summary *sum) {
            "%.3f%% (deflection %.3f%%)%s\n",
            sum->modes_n_check, sum->modes_n, 100.0 * sum->modes_change,
            100.0 * sum->modes_change_deflection,
-           sum->modes_change > BD_SIM_CONVERGENCE_LIMIT ? "  WARNING: above 0.5%, raise analysis.modes" : "");
+           sum->modes_change > BD_SIM_CONVERGENCE_LIMIT ? "  WARNING: above 0.5%, " BD_PLAUS_MODES_ADVICE : "");
 }
 
 static void warnings(const bd_model *md, const bd_sim_speed *res) {

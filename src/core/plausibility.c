@@ -200,9 +200,9 @@ void bd_plausibility_convergence(const bd_sim_summary *sum, bd_warnings *ws) {
   if (sum && sum->modes_checked && sum->modes_change > BD_SIM_CONVERGENCE_LIMIT) {
     bd_warning *w = add(ws, "convergence_modes", BD_WARN_WARNING, "simulation",
                         "the moment DAF changes by %.2f%% from %zu to %zu modes (limit %.1f%%): "
-                        "not converged in the number of modes; raise analysis.modes",
+                        "not converged in the number of modes; %s",
                         100.0 * sum->modes_change, sum->modes_n, sum->modes_n_check,
-                        100.0 * BD_SIM_CONVERGENCE_LIMIT);
+                        100.0 * BD_SIM_CONVERGENCE_LIMIT, BD_PLAUS_MODES_ADVICE);
     param(w, "change", sum->modes_change, "1");
     param(w, "limit", BD_SIM_CONVERGENCE_LIMIT, "1");
     param(w, "modes", (double)sum->modes_n, "1");

@@ -63,6 +63,13 @@ static bd_status text_member(sn_ctx *c, const cJSON *o, const char *key, int req
   if (!cJSON_IsString(it))
     return bd_error_set(c->err, BD_ERR_RULES, path, "\"%s\" must be %sa string", key,
                         it ? "" : "given, as ");
+  if (!dst) return BD_OK; /* read for its type only (a note) */
+  /* a cut id, unit or status would change the curve without a word (rules.c) */
+  size_t len = strlen(it->valuestring);
+  if (len >= size)
+    return bd_error_set(c->err, BD_ERR_RULES, path,
+                        "\"%s\" is longer than %zu characters (got %zu): \"%.40s...\"", key,
+                        size - 1, len, it->valuestring);
   snprintf(dst, size, "%s", it->valuestring);
   return BD_OK;
 }
@@ -139,7 +146,14 @@ static bd_status parse_category(sn_ctx *c, const cJSON *cat, const char *path,
   char name[32] = "";
   if (text_member(c, cat, "name", 1, name, sizeof name, path)) return BD_ERR_RULES;
   snprintf(t->category, sizeof t->category, "%s", name);
-  snprintf(t->id, sizeof t->id, "%.60s.%.30s", t->family, name);
+  size_t nf = strlen(t->family), nn = strlen(name);
+  if (nf + 1 + nn >= sizeof t->id)
+    return bd_error_set(c->err, BD_ERR_RULES, path,
+                        "the curve id \"%.40s.%s\" is longer than %zu characters", t->family,
+                        name, sizeof t->id - 1);
+  memcpy(t->id, t->family, nf); /* FAMILY.CATEGORY, whole (checked above) */
+  t->id[nf] = '.';
+  memcpy(t->id + nf + 1, name, nn + 1);
   int has_range = 0, has_const = 0, has_thr = 0;
   double A = 0.0;
   if (stress_member(c, cat, "stress_range", &t->delta_ref, &has_range, path) ||
@@ -173,13 +187,13 @@ static bd_status parse_family(sn_ctx *c, bd_sn_set *s, const cJSON *fam, const c
   memset(&t, 0, sizeof t);
   snprintf(t.code, sizeof t.code, "%s", code);
   snprintf(t.edition, sizeof t.edition, "%s", edition);
-  char stress_unit[32] = "", note[1024];
+  char stress_unit[32] = "";
   double thr_cycles = 0.0;
   if (text_member(c, fam, "id", 1, t.family, sizeof t.family, path) ||
       text_member(c, fam, "clause", 1, t.clause, sizeof t.clause, path) ||
       text_member(c, fam, "status", 1, t.status, sizeof t.status, path) ||
-      text_member(c, fam, "status_note", 0, note, sizeof note, path) ||
-      text_member(c, fam, "note", 1, note, sizeof note, path) ||
+      text_member(c, fam, "status_note", 0, NULL, 0, path) ||
+      text_member(c, fam, "note", 1, NULL, 0, path) ||
       text_member(c, fam, "stress_unit", 0, stress_unit, sizeof stress_unit, path) ||
       number_member(c, fam, "reference_cycles", 1, &t.n_ref, NULL, path) ||
       number_member(c, fam, "threshold_cycles", 0, &thr_cycles, NULL, path) ||
