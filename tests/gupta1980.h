@@ -11,6 +11,7 @@
 
 #include "bridgedyn/bridge.h"
 #include "bridgedyn/road.h"
+#include "bridgedyn/vbi.h"
 #include "bridgedyn/vehicle.h"
 
 /* The HS20-44 friction vehicle (the paper's numbers; rules/vehicles/
@@ -51,6 +52,20 @@ static inline bd_road *gupta_ramp_road(double g_star, double L) {
     exit(1);
   }
   return road;
+}
+
+/* The HS20-44 friction vehicle (massless axles) at speed [m/s] from 10 m
+ * before the bridge, braking (brake = 1) from a quarter of the span with
+ * the rise time 0.225 s. */
+static inline bd_vbi_vehicle gupta_vbi_hs20(double speed, int brake) {
+  bd_vbi_vehicle v = bd_vbi_vehicle_default(NULL);
+  v.vehicle = gupta_hs20(0.0);
+  v.speed = speed;
+  v.start_x = -10.0;
+  v.braking = brake;
+  v.brake_x = 0.25 * 18.288;
+  v.brake_rise_time = 0.225;
+  return v;
 }
 
 /* Model B: the beam of model A with torsional freedom, 9.144 m wide. */

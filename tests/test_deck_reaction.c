@@ -13,12 +13,15 @@
  *  - on its axis and off it, beam_torsion gives model A's reactions: static
  *    maximum (1e-9) and DAF (1e-3 of the increment; the two solvers sample
  *    the peaks differently), on one simple span and on two continuous spans
- *    (FE modes);
+ *    (FE modes), and with interaction (the HS20-44 friction vehicle on the
+ *    entry ramp, braking: the tyre forces are model A's, test_vbi_deck.c);
  *  - a plate with Dy and Dxy 1e4 times larger gives the beam's reaction DAF
  *    (1 % of the increment, as the deflection in test_deck_mf.c);
  *  - equilibrium: a crawling vehicle (0.05 m/s) has a reaction DAF of 1 and
  *    R_0 + R_L = the axle loads on the deck at every step of its history
- *    (1e-3 of the load: the dynamic part vanishing).
+ *    (1e-3 of the load: the dynamic part vanishing);
+ *  - the time history (bd_deck_mf_history) is the crossing: one row per step
+ *    and the start, its largest deflection the DAmF's numerator (exact).
  */
 #include <math.h>
 #include <stdio.h>
@@ -28,6 +31,7 @@
 
 #include "bridgedyn/deck_mf.h"
 #include "bridgedyn/moving_force.h"
+#include "bridgedyn/vbi_deck.h"
 #include "gupta1980.h"
 #include "harness.h"
 
@@ -44,6 +48,7 @@ typedef struct {
   size_t rows;
   double worst; /* max |R_0 + R_L - loads on the deck| / P */
   double L;
+  double wmax;  /* the largest deflection of the rows */
 } eq_ctx;
 
 static void eq_row(void *ctx, const bd_deck_history_row *row) {
@@ -54,6 +59,7 @@ static void eq_row(void *ctx, const bd_deck_history_row *row) {
     if (x >= 0.0 && x <= c->L) on += row->axle_force[j];
   }
   c->rows++;
+  c->wmax = fmax(c->wmax, row->deflection);
   c->worst = fmax(c->worst, fabs(row->reaction[0] + row->reaction[1] - on) / P_AXLE);
 }
 
@@ -227,7 +233,7 @@ static void test_stiff_plate_and_equilibrium(void) {
               "stiff plate: reaction %zu DAF %.6f vs the beam %.6f", s, r.reaction[s].daf,
               mr.daf.support[s].daf_reaction);
   }
-  eq_ctx c = {0, 0.0, 18.288};
+  eq_ctx c = {0, 0.0, 18.288, -HUGE_VAL};
   bd_deck_vehicle ve = gupta_vehicle(2.0, 1.8);
   if (deck_run(&pl, &ve, 0.05, 10, &r, &c)) {
     bd_test(c.rows == bd_deck_mf_params_default().steps_per_crossing + 1,
@@ -235,11 +241,73 @@ static void test_stiff_plate_and_equilibrium(void) {
     bd_test(c.worst <= 1e-3, "crawling plate: R_0 + R_L = the loads on the deck (%.2e P)",
             c.worst);
     bd_test_abs(r.reaction[0].daf, 1.0, 1e-3, "crawling plate: reaction DAF 1");
+    bd_test_rel(c.wmax, r.dynamic_at, 1e-15,
+                "history: the rows' largest deflection is the DAmF's dynamic maximum [m]");
   }
+}
+
+/* Interaction: model B with the HS20-44 friction vehicle on its axis over the
+ * entry ramp, braking (the [GuptaTraillNash1980] case of test_vbi_deck.c,
+ * whose tyre forces are model A's): the reactions recorded by deck_resp.h
+ * against the beam's response.h on the same crossing. */
+static void test_interaction_is_model_a(void) {
+  bd_error err;
+  bd_error_init(&err);
+  bd_bridge bt = gupta_model_b(), beam = bt;
+  beam.type = BD_DECK_BEAM;
+  bd_modes_params mp = bd_modes_params_default();
+  mp.n_modes = 3;
+  bd_modes *m = NULL;
+  bd_deck_modes *d = NULL;
+  bd_response *r = NULL;
+  bd_deck_static *s = NULL;
+  bd_deck_resp *dr = NULL;
+  bd_response_params rp = bd_response_params_default();
+  bd_road *road = gupta_ramp_road(0.02743, 18.288);
+  bd_vbi_vehicle v = gupta_vbi_hs20(9.144, 1);
+  v.track = 1.8;
+  bd_vbi_params p = bd_vbi_params_default();
+  bd_deck_vehicle dv;
+  bd_load_point pts[NP];
+  for (int k = 0; k < NP; k++) pts[k] = (bd_load_point){18.288 * k / (NP - 1.0), 0.0};
+  double lines[2];
+  bd_deck_static_params sp = bd_deck_static_params_default();
+  sp.n_terms = 100;
+  bd_vbi_result rb;
+  bd_vbi_deck_result rd;
+  int ok = bd_modes_solve(&beam, &mp, &m, &err) == BD_OK &&
+           bd_response_alloc(m, &rp, NULL, 0, &r, &err) == BD_OK &&
+           bd_vbi_run(m, r, road, &v, 1, &p, NULL, NULL, &rb, &err) == BD_OK;
+  mp.n_modes = 7; /* the same 3 bending modes and 4 torsion modes */
+  ok = ok && bd_deck_modes_solve(&bt, &mp, &d, &err) == BD_OK &&
+       bd_vbi_deck_vehicle(&v, &dv, &err) == BD_OK;
+  size_t nl = bd_deck_vehicle_lines(&dv, lines);
+  ok = ok && bd_deck_static_alloc(&bt, pts, NP, lines, nl, &sp, &s, &err) == BD_OK &&
+       bd_deck_resp_alloc(d, s, pts, NP, &dv, 2001, 0.0, 0, &dr, &err) == BD_OK &&
+       bd_vbi_deck_run(d, dr, road, &v, &p, &rd, &err) == BD_OK;
+  if (!ok) printf("  interaction: %s\n", err.message);
+  bd_deck_reaction rx[BD_DECK_MAX_SUPPORTS];
+  size_t n = ok ? bd_deck_resp_reaction_extremes(dr, rx) : 0;
+  bd_test(ok && n == 2, "interaction: two support lines");
+  for (size_t k = 0; k < n; k++) {
+    const bd_daf_support *a = &rb.daf.support[k];
+    bd_test_rel(rx[k].static_max, a->static_max_reaction, 1e-9,
+                "interaction: static max reaction %zu = model A's [N]", k);
+    bd_test(fabs(rx[k].daf - a->daf_reaction) <= 1e-3 * fabs(a->daf_reaction - 1.0),
+            "interaction, ramp and braking: reaction %zu DAF %.6f vs model A %.6f", k, rx[k].daf,
+            a->daf_reaction);
+  }
+  bd_deck_resp_free(dr);
+  bd_deck_static_free(s);
+  bd_deck_modes_free(d);
+  bd_response_free(r);
+  bd_modes_free(m);
+  bd_road_free(road);
 }
 
 int main(void) {
   test_statics_and_gamma();
+  test_interaction_is_model_a();
   test_beam_torsion_is_model_a();
   test_stiff_plate_and_equilibrium();
   return bd_test_summary();

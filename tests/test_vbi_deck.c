@@ -68,13 +68,7 @@ static void test_axis_is_beam(void) {
   if (bd_deck_modes_solve(&bt, &mp, &d, &err)) die("deck modes", &err);
   if (bd_response_alloc(m, &rp, NULL, 0, &r, &err)) die("response", &err);
   bd_road *road = gupta_ramp_road(0.02743, 18.288);
-  bd_vbi_vehicle v = bd_vbi_vehicle_default(NULL);
-  v.vehicle = gupta_hs20(0.0);
-  v.speed = 9.144;
-  v.start_x = -10.0;
-  v.braking = 1;
-  v.brake_x = 0.25 * 18.288;
-  v.brake_rise_time = 0.225;
+  bd_vbi_vehicle v = gupta_vbi_hs20(9.144, 1);
   bd_vbi_params p = bd_vbi_params_default();
   static hist_t hb, hd;
   hb.nm = bd_modes_count(m);
@@ -189,16 +183,7 @@ static int beam_vbi(const bd_bridge *b, size_t n_modes, const bd_vbi_vehicle *v,
   return ok;
 }
 
-static bd_vbi_vehicle gupta_vehicle(double speed, int brake) {
-  bd_vbi_vehicle v = bd_vbi_vehicle_default(NULL);
-  v.vehicle = gupta_hs20(0.0);
-  v.speed = speed;
-  v.start_x = -10.0;
-  v.braking = brake;
-  v.brake_x = 0.25 * 18.288;
-  v.brake_rise_time = 0.225;
-  return v;
-}
+static bd_vbi_vehicle gupta_vehicle(double speed, int brake) { return gupta_vbi_hs20(speed, brake); }
 
 /* DAFs within tol x (DAF - 1) of the beam's: the increment is what matters. */
 static void check_daf(const char *what, double obs, double beam, double tol) {

@@ -101,8 +101,11 @@ typedef struct bd_deck_resp bd_deck_resp;
 typedef struct {
   double t;                 /* [s] from the front axle's entry */
   double x_front;           /* front-axle position [m] */
+  bd_load_point point_deflection; /* the governing points (bd_deck_resp_governing) [m] */
+  bd_load_point point_moment;
   double deflection;        /* at the deflection's governing point [m] */
   double moment;            /* at the moment's governing point [N m] (plate: [N m/m]) */
+  const bd_deck_reactions *supports; /* the supports of the reactions (deck_reaction.h) */
   size_t n_reactions;       /* bd_deck_reactions_count */
   const double *reaction;   /* [n_reactions] support reactions [N], positive upward */
   size_t n_axles;

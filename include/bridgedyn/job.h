@@ -209,13 +209,19 @@ bd_status bd_job_simulate_json(const bd_job *j, bd_jdoc **out, bd_error *err);
  * row per step; columns t_s, x_front_m, (recording with interaction), the
  * deflection and moment at each section of bd_history_sections, the axle
  * forces (with interaction: contact positions and forces, vehicle DOFs).
- * The beam only.  Errors: those of bd_job_check_history, BD_ERR_INTERNAL
- * before a run, those of the crossing (bd_moving_force_run, bd_history_run). */
+ * A deck with width (bridge.type beam_torsion, plate): t_s, x_front_m, the
+ * deflection and the moment at their governing points (w_gov_m, M_gov_Nm or
+ * the plate's Mx_gov_Nm_per_m), the support reactions R_at_<x>m_N, then the
+ * axle forces (with interaction: contacts and vehicle DOFs, the rows while
+ * the vehicle is on the deck); the header line names the points.  Errors:
+ * those of bd_job_check_history, BD_ERR_INTERNAL before a run, those of the
+ * crossing (bd_moving_force_run, bd_history_run, bd_simulate_deck_history,
+ * bd_simulate_deck_vbi_history). */
 bd_status bd_job_write_history_csv(const bd_job *j, double v, FILE *f, bd_error *err);
 
-/* BD_OK when the job's model has a time history (the beam; callable before
- * the run, so that a command fails before computing), else BD_ERR_INPUT at
- * $.bridge.type. */
+/* BD_OK when the job's model has a time history (every bridge type does;
+ * callable before the run, so that a command fails before computing);
+ * BD_ERR_INTERNAL when the job is not open. */
 bd_status bd_job_check_history(const bd_job *j, bd_error *err);
 
 #ifdef __cplusplus

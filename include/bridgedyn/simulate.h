@@ -112,6 +112,13 @@ bd_status bd_simulate_deck_with(const bd_model *md, const bd_deck_modes *modes,
                                 bd_simulate_deck_result **out, bd_error *err);
 void bd_simulate_deck_free(bd_simulate_deck_result *r);
 
+/* The time history of one crossing of the deck sweep at speed v [m/s] (the
+ * sweep's set-up, bd_deck_mf_history): hist is called at every step. modes
+ * as bd_simulate_deck_with (NULL: solved here).  Errors: those of
+ * bd_simulate_deck. */
+bd_status bd_simulate_deck_history(const bd_model *md, const bd_deck_modes *modes, double v,
+                                   bd_deck_history_fn hist, void *ctx, bd_error *err);
+
 /* ---- a sprung vehicle on a deck with width (interaction) ---- */
 
 /* One speed: profile 0's crossing in full (its DAFs, points, time step),
@@ -156,6 +163,17 @@ bd_status bd_simulate_deck_vbi(const bd_model *md, bd_simulate_deck_vbi_result *
 bd_status bd_simulate_deck_vbi_with(const bd_model *md, const bd_deck_modes *modes,
                                     bd_simulate_deck_vbi_result **out, bd_error *err);
 void bd_simulate_deck_vbi_free(bd_simulate_deck_vbi_result *r);
+
+/* One row of an interaction history on a deck: the solver's state (vbi.h:
+ * contacts, tyre forces, vehicle DOFs) and the deck's responses. */
+typedef void (*bd_deck_vbi_history_fn)(void *ctx, const bd_vbi_state *s,
+                                       const bd_deck_history_row *row);
+/* The time history of one crossing of the interaction sweep at speed v
+ * [m/s] on road profile 0 (the sweep's set-up and solver parameters): hist
+ * is called at every step while the vehicle is on the deck (the recording
+ * window of vbi.h).  Errors: those of bd_simulate_deck_vbi. */
+bd_status bd_simulate_deck_vbi_history(const bd_model *md, const bd_deck_modes *modes, double v,
+                                       bd_deck_vbi_history_fn hist, void *ctx, bd_error *err);
 
 /* ---- the checks of a deck sweep (simulate_deck_checks.c) ----
  * With analysis.convergence_check (default on) both deck sweeps run their

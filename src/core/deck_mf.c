@@ -207,13 +207,15 @@ static void reaction_between(const bd_deck_mf *mf, size_t k, const double *q, do
   }
 }
 
-/* The row of step k for a history. */
+/* The row of step k for a history (row: its constant members set). */
 static void history_row(const bd_deck_mf *mf, size_t k, double dt, double w, double M,
-                        const double *R, bd_deck_history_fn hist, void *ctx) {
+                        bd_deck_history_row *row, bd_deck_history_fn hist, void *ctx) {
   double end = mf->L + bd_deck_vehicle_length(&mf->v);
-  bd_deck_history_row row = {(double)k * dt, end * (double)k / (double)mf->p.steps_per_crossing,
-                             w, M, mf->n_reactions, R, mf->v.n_axles, mf->v.load};
-  hist(ctx, &row);
+  row->t = (double)k * dt;
+  row->x_front = end * (double)k / (double)mf->p.steps_per_crossing;
+  row->deflection = w;
+  row->moment = M;
+  hist(ctx, row);
 }
 
 /* The crossing's time loop: the modal recursion with coefficients c, the
@@ -225,10 +227,14 @@ static void crossing(const bd_deck_mf *mf, const bd_sdof_coef *c, double dt, dou
   double R[BD_DECK_MAX_SUPPORTS], qdr[2 * BD_MAX_MODES];
   for (size_t i = 0; i < nm; i++) /* at rest: q = 0 */
     qdr[i] = -mf->fk[i] / (bd_deck_modes_omega(mf->d, i) * bd_deck_modes_omega(mf->d, i));
+  bd_deck_history_row row = {0.0, 0.0, *bd_deck_resp_point(mf->resp, defl->point_static),
+                             *bd_deck_resp_point(mf->resp, out->moment.point_static), 0.0, 0.0,
+                             bd_deck_resp_reactions(mf->resp), nr, R, mf->v.n_axles,
+                             mf->v.load};
   if (hist) { /* the initial instant: at rest, the vehicle entering */
     for (size_t k = 0; k < nr; k++) R[k] = mf->sr[k];
     history_row(mf, 0, dt, mf->sk[defl->point_static],
-                mf->sm ? mf->sm[out->moment.point_static] : 0.0, R, hist, ctx);
+                mf->sm ? mf->sm[out->moment.point_static] : 0.0, &row, hist, ctx);
   }
   for (size_t k = 1; k <= mf->p.steps_per_crossing; k++) {
     const double *fa = mf->fk + (k - 1) * nm, *fb = mf->fk + k * nm;
@@ -242,7 +248,7 @@ static void crossing(const bd_deck_mf *mf, const bd_sdof_coef *c, double dt, dou
     if (mf->sm) M = effect_step(mf, BD_DECK_MOMENT, mf->sm + k * np, q, &out->moment);
     reaction_step(mf, mf->sr + k * nr, q, R, out);
     reaction_between(mf, k, q, qdr, out);
-    if (hist) history_row(mf, k, dt, w, M, R, hist, ctx);
+    if (hist) history_row(mf, k, dt, w, M, &row, hist, ctx);
   }
 }
 

@@ -194,25 +194,35 @@ static bd_deck_vehicle deck_vehicle(const bd_model *md) {
   return v;
 }
 
-/* The modes, the static influence surfaces and every speed. */
-static bd_status deck_sweep(const bd_model *md, bd_simulate_deck_result *r, bd_error *err) {
+/* The set-up of every crossing: the modes (r->modes, else solved into
+ * r->modes_own), the static influence surfaces *s and the crossing tables
+ * *mf with the parameters *p. */
+static bd_status deck_setup(const bd_model *md, bd_simulate_deck_result *r, bd_deck_static **s,
+                            bd_deck_mf **mf, bd_deck_mf_params *p, bd_error *err) {
   bd_modes_params mp = bd_sim_modes_params(md);
   bd_deck_static_params sp = bd_deck_static_params_default();
   sp.elements_per_span = md->analysis.elements_per_span;
   sp.moments = 1; /* the moment as well (beam_torsion: the section's, plate: Mx) */
-  bd_deck_mf_params p = bd_deck_mf_params_default();
-  p.moments = 1;
-  if (md->analysis.steps_per_crossing) p.steps_per_crossing = md->analysis.steps_per_crossing;
+  *p = bd_deck_mf_params_default();
+  p->moments = 1;
+  if (md->analysis.steps_per_crossing) p->steps_per_crossing = md->analysis.steps_per_crossing;
   double lines[2];
   size_t nl = bd_deck_vehicle_lines(&r->vehicle, lines);
-  bd_deck_static *s = NULL;
-  bd_deck_mf *mf = NULL;
   bd_status st = BD_OK;
   if (!r->modes) st = bd_deck_modes_solve(&md->bridge, &mp, &r->modes_own, err);
   if (!r->modes) r->modes = r->modes_own;
   if (st == BD_OK)
-    st = bd_deck_static_alloc(&md->bridge, r->point, r->n_points, lines, nl, &sp, &s, err);
-  if (st == BD_OK) st = bd_deck_mf_alloc(r->modes, s, r->point, r->n_points, &r->vehicle, &p, &mf, err);
+    st = bd_deck_static_alloc(&md->bridge, r->point, r->n_points, lines, nl, &sp, s, err);
+  if (st == BD_OK) st = bd_deck_mf_alloc(r->modes, *s, r->point, r->n_points, &r->vehicle, p, mf, err);
+  return st;
+}
+
+/* The set-up and every speed. */
+static bd_status deck_sweep(const bd_model *md, bd_simulate_deck_result *r, bd_error *err) {
+  bd_deck_static *s = NULL;
+  bd_deck_mf *mf = NULL;
+  bd_deck_mf_params p;
+  bd_status st = deck_setup(md, r, &s, &mf, &p, err);
   for (size_t k = 0; st == BD_OK && k < r->n_speeds; k++)
     st = bd_deck_mf_run(mf, md->speeds.v[k], &r->result[k], err);
   for (size_t k = 1; st == BD_OK && k < r->n_speeds; k++) {
@@ -250,6 +260,30 @@ bd_status bd_simulate_deck_with(const bd_model *md, const bd_deck_modes *modes,
   if (st == BD_OK) st = deck_points(md, r, err);
   if (st == BD_OK) st = deck_sweep(md, r, err);
   if (st != BD_OK) bd_error_set_file(err, md->source_file); /* the input's errors name it */
+  return st;
+}
+
+bd_status bd_simulate_deck_history(const bd_model *md, const bd_deck_modes *modes, double v,
+                                   bd_deck_history_fn hist, void *ctx, bd_error *err) {
+  if (!md || !hist)
+    return bd_error_set(err, BD_ERR_INTERNAL, "bd_simulate_deck_history", "NULL argument");
+  bd_simulate_deck_result r;
+  memset(&r, 0, sizeof r);
+  r.modes = modes;
+  r.vehicle = deck_vehicle(md);
+  bd_deck_static *s = NULL;
+  bd_deck_mf *mf = NULL;
+  bd_deck_mf_params p;
+  bd_deck_mf_result res;
+  bd_status st = deck_supported(md, err);
+  if (st == BD_OK) st = deck_points(md, &r, err);
+  if (st == BD_OK) st = deck_setup(md, &r, &s, &mf, &p, err);
+  if (st == BD_OK) st = bd_deck_mf_history(mf, v, hist, ctx, &res, err);
+  bd_deck_mf_free(mf);
+  bd_deck_static_free(s);
+  bd_deck_modes_free(r.modes_own);
+  free(r.point);
+  if (st != BD_OK) bd_error_set_file(err, md->source_file);
   return st;
 }
 

@@ -8,6 +8,7 @@
  * and the Python package get the same results as the command. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "bridgedyn/deck_mf.h"
 #include "bridgedyn/deck_static.h"
@@ -147,6 +148,15 @@ static bd_status checks(const bd_model *md, deck_run *R, bd_simulate_deck_vbi_re
   return st;
 }
 
+/* What the interaction on a deck runs: one vehicle (an input error with its
+ * path otherwise). */
+static bd_status one_vehicle(const bd_model *md, bd_error *err) {
+  if (md->n_vehicles == 1) return BD_OK;
+  return bd_error_set(err, BD_ERR_INPUT, "$.vehicles",
+                      "a deck with width runs one vehicle with interaction so far, got %zu",
+                      md->n_vehicles);
+}
+
 bd_status bd_simulate_deck_vbi(const bd_model *md, bd_simulate_deck_vbi_result **out,
                                bd_error *err) {
   return bd_simulate_deck_vbi_with(md, NULL, out, err);
@@ -159,11 +169,7 @@ bd_status bd_simulate_deck_vbi_with(const bd_model *md, const bd_deck_modes *mod
   bd_simulate_deck_vbi_result *o = *out;
   o->modes = modes;
   size_t n = md->speeds.n;
-  bd_status st = BD_OK;
-  if (md->n_vehicles != 1)
-    st = bd_error_set(err, BD_ERR_INPUT, "$.vehicles",
-                      "a deck with width runs one vehicle with interaction so far, got %zu",
-                      md->n_vehicles);
+  bd_status st = one_vehicle(md, err);
   if (st == BD_OK && !(o->result = calloc(n ? n : 1, sizeof *o->result)))
     st = bd_error_set(err, BD_ERR_NOMEM, "bd_simulate_deck_vbi", "speeds");
   deck_run R = {0};
@@ -181,6 +187,77 @@ bd_status bd_simulate_deck_vbi_with(const bd_model *md, const bd_deck_modes *mod
     return st;
   }
   return BD_OK;
+}
+
+/* The sink of a history: every recorded step into the sweep's responses
+ * (the axles' forces, or with the roll model each wheel's on its line, as
+ * bd_vbi_deck_run records them), then the row. */
+typedef struct {
+  bd_deck_resp *r;
+  int wheels; /* the roll model: contacts j (left) and n + j (right) of axle j */
+  bd_deck_vbi_history_fn hist;
+  void *ctx;
+  bd_deck_history_row row;
+  double phi[BD_MAX_MODES], f[BD_MAX_MODES];
+} history_sink;
+
+static void history_step(void *ctx, const bd_vbi_state *s) {
+  history_sink *k = ctx;
+  if (!s->recording || !s->n_contacts) return;
+  size_t n = k->wheels ? s->n_contacts / 2 : s->n_contacts;
+  void (*forces)(const bd_deck_resp *, size_t, const double *, const double *, double *,
+                 double *) = k->wheels ? bd_deck_resp_modal_forces_lines : bd_deck_resp_modal_forces;
+  void (*rec)(bd_deck_resp *, const double *, const double *, size_t, const double *,
+              const double *) = k->wheels ? bd_deck_resp_record_lines : bd_deck_resp_record;
+  forces(k->r, n, s->x_contact, s->force, k->phi, k->f);
+  rec(k->r, s->q, k->f, n, s->x_contact, s->force);
+  k->row.t = s->t;
+  k->row.x_front = s->x_contact[0];
+  k->row.deflection = bd_deck_resp_current(k->r, BD_DECK_DEFLECTION);
+  k->row.moment = bd_deck_resp_current(k->r, BD_DECK_MOMENT);
+  k->hist(k->ctx, s, &k->row);
+}
+
+/* The row's constant members: the governing points and the reactions. */
+static void history_row_start(bd_deck_resp *r, bd_deck_history_row *row) {
+  double sm;
+  row->point_deflection = *bd_deck_resp_point(r, bd_deck_resp_governing(r, BD_DECK_DEFLECTION, &sm));
+  row->point_moment = *bd_deck_resp_point(r, bd_deck_resp_governing(r, BD_DECK_MOMENT, &sm));
+  row->supports = bd_deck_resp_reactions(r);
+  row->n_reactions = bd_deck_reactions_count(row->supports);
+  row->reaction = bd_deck_resp_current_reactions(r);
+}
+
+bd_status bd_simulate_deck_vbi_history(const bd_model *md, const bd_deck_modes *modes, double v,
+                                       bd_deck_vbi_history_fn hist, void *ctx, bd_error *err) {
+  if (!md || !hist)
+    return bd_error_set(err, BD_ERR_INTERNAL, "bd_simulate_deck_vbi_history", "NULL argument");
+  bd_simulate_deck_vbi_result o;
+  memset(&o, 0, sizeof o);
+  o.modes = modes;
+  deck_run R = {0};
+  bd_status st = one_vehicle(md, err);
+  if (st == BD_OK) st = set_up(md, &o, &R, err);
+  bd_vbi_vehicle veh[BD_MAX_VEHICLES];
+  bd_sim_vehicles(md, v, veh);
+  history_sink k;
+  memset(&k, 0, sizeof k);
+  if (st == BD_OK) {
+    k.r = R.r;
+    k.wheels = bd_vbi_deck_rolls(&veh[0]);
+    k.hist = hist;
+    k.ctx = ctx;
+    history_row_start(R.r, &k.row);
+    bd_deck_resp_reset(R.r);
+    bd_vbi_result res;
+    st = bd_vbi_deck_crossing(o.modes, R.roads[0], &veh[0], 1, &R.vp, history_step, &k, &res,
+                              err);
+  }
+  tear_down(&R);
+  bd_deck_modes_free(o.modes_own);
+  free(o.point);
+  if (st != BD_OK) bd_error_set_file(err, md->source_file);
+  return st;
 }
 
 void bd_simulate_deck_vbi_free(bd_simulate_deck_vbi_result *r) {

@@ -5,7 +5,9 @@
  * constant forces, history.h bd_history_run with interaction: the recipe
  * the design's history uses too); the columns are at the sections of
  * bd_history_sections, found on the crossing's response grid at its first
- * step, when the header is written. */
+ * step, when the header is written.  A deck with width (simulate.h
+ * bd_simulate_deck_history, bd_simulate_deck_vbi_history): the deflection
+ * and the moment at their governing points and the support reactions. */
 #include <stdio.h>
 #include <string.h>
 
@@ -113,15 +115,67 @@ static void vbi_row(void *ctx, const bd_vbi_state *s) {
   fprintf(c->f, "\n");
 }
 
+/* ---- decks with width (simulate.h, bd_simulate_deck_history and
+ * bd_simulate_deck_vbi_history) ---- */
+
+static void deck_header(csv_ctx *c, const bd_deck_history_row *row, int vbi) {
+  int plate = c->md->bridge.type == BD_DECK_PLATE;
+  fprintf(c->f,
+          "# bridgedyn time history on the %s deck (%s): deflection [m] positive down at the "
+          "deflection's governing point (x = %.4f m, y = %.4f m), %s at the moment's governing "
+          "point (x = %.4f m, y = %.4f m), support reactions [N] positive upward (the total "
+          "of each support line), %s\n",
+          bd_deck_type_name(c->md->bridge.type),
+          vbi ? "vehicle-bridge interaction, road profile 0, while the vehicle is on the deck"
+              : "constant wheel forces",
+          row->point_deflection.x, row->point_deflection.y,
+          plate ? "moment per unit width Mx [N m/m] sagging positive"
+                : "section moment [N m] sagging positive",
+          row->point_moment.x, row->point_moment.y,
+          vbi ? "tyre forces [N], vehicle DOFs [m or rad] positive down / nose down"
+              : "axle forces [N]");
+  fprintf(c->f, "t_s,x_front_m,w_gov_m,%s", plate ? "Mx_gov_Nm_per_m" : "M_gov_Nm");
+  for (size_t k = 0; k < row->n_reactions; k++)
+    fprintf(c->f, ",R_at_%.3fm_N", bd_deck_reactions_x(row->supports, k));
+  c->header_done = 1;
+}
+
+static void deck_values(const csv_ctx *c, const bd_deck_history_row *row) {
+  fprintf(c->f, "%.6f,%.4f,%.9e,%.6e", row->t, row->x_front, row->deflection, row->moment);
+  for (size_t k = 0; k < row->n_reactions; k++) fprintf(c->f, ",%.6e", row->reaction[k]);
+}
+
+static void deck_row(void *ctx, const bd_deck_history_row *row) {
+  csv_ctx *c = ctx;
+  if (!c->header_done) {
+    deck_header(c, row, 0);
+    for (size_t j = 0; j < row->n_axles; j++) fprintf(c->f, ",F_axle%zu_N", j + 1);
+    fprintf(c->f, "\n");
+  }
+  deck_values(c, row);
+  for (size_t j = 0; j < row->n_axles; j++) fprintf(c->f, ",%.6e", row->axle_force[j]);
+  fprintf(c->f, "\n");
+}
+
+static void deck_vbi_row(void *ctx, const bd_vbi_state *s, const bd_deck_history_row *row) {
+  csv_ctx *c = ctx;
+  if (!c->header_done) {
+    deck_header(c, row, 1);
+    for (size_t j = 0; j < s->n_contacts; j++)
+      fprintf(c->f, ",x_contact%zu_m,F_contact%zu_N", j + 1, j + 1);
+    vehicle_dof_columns(c, s->n_vehicle_dofs);
+    fprintf(c->f, "\n");
+  }
+  deck_values(c, row);
+  for (size_t j = 0; j < s->n_contacts; j++) fprintf(c->f, ",%.4f,%.6e", s->x_contact[j], s->force[j]);
+  for (size_t j = 0; j < s->n_vehicle_dofs; j++) fprintf(c->f, ",%.6e", s->u[j]);
+  fprintf(c->f, "\n");
+}
+
 bd_status bd_job_check_history(const bd_job *j, bd_error *err) {
   if (!j || !j->md)
     return bd_error_set(err, BD_ERR_INTERNAL, "bd_job_check_history", "the job is not open");
-  if (j->md->bridge.type == BD_DECK_BEAM) return BD_OK; /* both deck sweeps refuse */
-  bd_error_set(err, BD_ERR_INPUT, "$.bridge.type",
-               "the time history (--csv) is written for the beam deck only so far, got \"%s\"",
-               bd_deck_type_name(j->md->bridge.type));
-  bd_error_set_file(err, j->md->source_file);
-  return BD_ERR_INPUT;
+  return BD_OK; /* every bridge type writes one */
 }
 
 bd_status bd_job_write_history_csv(const bd_job *j, double v, FILE *f, bd_error *err) {
@@ -139,6 +193,10 @@ bd_status bd_job_write_history_csv(const bd_job *j, double v, FILE *f, bd_error 
     bd_mf_result res;
     return bd_simulate_forces_history(j->md, r->modes, v, forces_row, &c, &res, err);
   }
+  if (r->kind == BD_JOB_SIM_DECK)
+    return bd_simulate_deck_history(j->md, r->deck->modes, v, deck_row, &c, err);
+  if (r->kind == BD_JOB_SIM_DECK_VBI)
+    return bd_simulate_deck_vbi_history(j->md, r->deck_vbi->modes, v, deck_vbi_row, &c, err);
   bd_vbi_result res;
   return bd_history_run(j->md, r->modes, v, j->md->analysis.output_section,
                         j->md->analysis.n_output_sections, vbi_row, &c, &res, err);

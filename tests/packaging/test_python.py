@@ -72,11 +72,10 @@ for path in (simple, quarter):
           f"columns {', '.join(list(history)[:4])}, ...)")
 at = bridgedyn.simulate(quarter, history=True, history_speed=15.0)["history"]
 check(at == cli_csv(quarter, "--history-speed", "15"), "history_speed=15.0 == --history-speed 15")
-try:
-    bridgedyn.simulate(deck, history=True)
-    check(False, "a deck's history raises")
-except bridgedyn.InputError as e:
-    check(e.where == "$.bridge.type" and e.exit_code == 3, f"a deck's history: InputError {e}")
+# a deck's history: the deflection and moment at the governing points, the reactions
+history = bridgedyn.simulate(deck, history=True)["history"]
+check(history == cli_csv(deck) and "w_gov_m" in history and "R_at_0.000m_N" in history,
+      f"a deck's history == simulate --csv ({len(history['t_s'])} rows, w_gov_m, R_at_0.000m_N)")
 try:
     bridgedyn.simulate(simple, history_speed=15.0)
     check(False, "history_speed without history raises")
