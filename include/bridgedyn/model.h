@@ -103,8 +103,8 @@ typedef struct {
   size_t n_output_sections;
   double output_section[BD_MAX_OUTPUT_SECTIONS]; /* [m] */
   /* the response lines across a deck with width (girder lines, edges):
-     transverse y [m] within +-width/2; 0 lines = the default set of
-     bd_simulate_deck_points (simulate.h) */
+     transverse y [m] within +-width/2, sorted descending (left first);
+     0 lines = the default set of bd_simulate_deck_points (simulate.h) */
   size_t n_response_lines;
   double response_line[BD_MAX_RESPONSE_LINES]; /* [m] */
   /* vehicle-bridge interaction (bd_vbi_params) */

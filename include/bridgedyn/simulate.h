@@ -16,7 +16,7 @@
  * transverse position (deck_mf.h); response points: the section grid along
  * (analysis.sections_per_span per span, 40 when not given) times the lines
  * across: analysis.response_lines (the girder lines or edges the user names,
- * in the given order) or, when none are given, the deck edges and axis
+ * sorted left (y = +b/2) first) or, when none are given, the deck edges and axis
  * (beam_torsion) or BD_SIMULATE_PLATE_LINES lines evenly across the width
  * (plate), left (y = +b/2) first.
  *

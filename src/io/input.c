@@ -101,6 +101,11 @@ static bd_status parse_output_sections(bd_in *in, const cJSON *analysis, bd_mode
   return st;
 }
 
+static int descending(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x < y) - (x > y);
+}
+
 /* analysis.response_lines: the transverse positions of the response points
  * on a deck with width (a beam has one line, its axis: refused there). */
 static bd_status parse_response_lines(bd_in *in, const cJSON *analysis, bd_model *m) {
@@ -123,6 +128,9 @@ static bd_status parse_response_lines(bd_in *in, const cJSON *analysis, bd_model
                         &m->analysis.response_line[i]);
   }
   m->analysis.n_response_lines = n;
+  /* left (+b/2) first, the order of the default lines, on which the tie rule
+     of the governing point rests (bd_deck_resp_governing) */
+  if (st == BD_OK) qsort(m->analysis.response_line, n, sizeof(double), descending);
   return st;
 }
 

@@ -11,6 +11,7 @@
 #include "report/sheet_internal.h"
 
 #include "bridgedyn/deck_resp.h"
+#include "bridgedyn/simulate.h"
 
 /* "bending 2", "torsion 1", "plate 1,2". */
 static const char *kind_label(const bd_design_deck *k, size_t i, char *buf, size_t size) {
@@ -103,6 +104,26 @@ static void roll_row(sheet *s) {
      b);
 }
 
+/* Where the responses were recorded across the deck: the user's
+ * analysis.response_lines, else the default set of bd_simulate_deck_points. */
+static void response_lines_row(sheet *s) {
+  const bd_analysis *a = &s->md->analysis;
+  char t[TXT];
+  t[0] = '\0';
+  for (size_t i = 0; i < a->n_response_lines; i++) {
+    size_t n = strlen(t);
+    snprintf(t + n, sizeof t - n, "%s%s", i ? ", " : "",
+             qty(s, a->response_line[i], BD_Q_LENGTH, 2, "response line y"));
+  }
+  if (a->n_response_lines)
+    kv(s, "Response lines", "y_r", t, "given (analysis.response_lines)");
+  else if (s->md->bridge.type == BD_DECK_PLATE) {
+    snprintf(t, sizeof t, "%d lines evenly across", BD_SIMULATE_PLATE_LINES);
+    kv(s, "Response lines", "y_r", t, "edges included (default)");
+  } else
+    kv(s, "Response lines", "y_r", "edges and axis", "default");
+}
+
 void bd_sheet_deck_model(sheet *s) {
   const bd_design_deck *k = &s->r->deck;
   const bd_bridge *b = &s->md->bridge;
@@ -145,6 +166,7 @@ void bd_sheet_deck_model(sheet *s) {
      "its lane's plus the lateral offset");
   kv(s, "Track (wheel-line spacing)", "s_t", qty(s, k->track, BD_Q_LENGTH, 3, "track"),
      "axle load shared by two wheel lines");
+  response_lines_row(s);
   roll_row(s);
   bd_pdf_table_end(s->d);
 }
