@@ -83,22 +83,31 @@ static bd_status parse_lanes(bd_in *in, const cJSON *j, bd_lanes *l) {
 /* in bd_vbi_integrator order (vbi.h) */
 static const char *const integrator_names[] = {"exact", "newmark", NULL};
 
-static bd_status parse_output_sections(bd_in *in, const cJSON *analysis, bd_model *m) {
-  const char *path = "$.analysis.output_sections";
-  const cJSON *j = bd_in_member(analysis, "output_sections");
+/* An optional array of lengths analysis.KEY (1..hi or 0..hi items), each in
+ * r, into out[]; *n = their number (left as it was when the key is absent). */
+static bd_status parse_lengths(bd_in *in, const cJSON *analysis, const char *key,
+                               const char *what, size_t lo, size_t hi, bd_range r, double *out,
+                               size_t *n) {
+  const cJSON *j = bd_in_member(analysis, key);
   if (!j) return BD_OK;
-  size_t n = 0;
-  bd_status st = bd_in_array_of(in, j, path, "an array of positions along the bridge", 0,
-                                BD_MAX_OUTPUT_SECTIONS, &n);
-  bd_range r = {0.0, bd_bridge_length(&m->bridge), 0, 0};
-  for (size_t i = 0; st == BD_OK && i < n; ++i) {
+  bd_path path;
+  bd_in_path_key(path, "$.analysis", key);
+  size_t count = 0;
+  bd_status st = bd_in_array_of(in, j, path, what, lo, hi, &count);
+  for (size_t i = 0; st == BD_OK && i < count; ++i) {
     bd_path p;
     bd_in_path_index(p, path, i);
-    st = bd_in_quantity(in, cJSON_GetArrayItem(j, (int)i), p, "m", r,
-                        &m->analysis.output_section[i]);
+    st = bd_in_quantity(in, cJSON_GetArrayItem(j, (int)i), p, "m", r, &out[i]);
   }
-  m->analysis.n_output_sections = n;
+  *n = count;
   return st;
+}
+
+static bd_status parse_output_sections(bd_in *in, const cJSON *analysis, bd_model *m) {
+  bd_range r = {0.0, bd_bridge_length(&m->bridge), 0, 0};
+  return parse_lengths(in, analysis, "output_sections", "an array of positions along the bridge",
+                       0, BD_MAX_OUTPUT_SECTIONS, r, m->analysis.output_section,
+                       &m->analysis.n_output_sections);
 }
 
 static int descending(const void *a, const void *b) {
@@ -109,24 +118,17 @@ static int descending(const void *a, const void *b) {
 /* analysis.response_lines: the transverse positions of the response points
  * on a deck with width (a beam has one line, its axis: refused there). */
 static bd_status parse_response_lines(bd_in *in, const cJSON *analysis, bd_model *m) {
-  const char *path = "$.analysis.response_lines";
-  const cJSON *j = bd_in_member(analysis, "response_lines");
-  if (!j) return BD_OK;
+  if (!bd_in_member(analysis, "response_lines")) return BD_OK;
   if (m->bridge.type == BD_DECK_BEAM)
-    return bd_in_error(in, path,
+    return bd_in_error(in, "$.analysis.response_lines",
                        "needs a deck with width ($.bridge.type \"beam_torsion\" or \"plate\"): "
                        "a beam responds on its axis only");
-  size_t n = 0;
-  bd_status st = bd_in_array_of(in, j, path, "an array of transverse positions y across the deck",
-                                1, BD_MAX_RESPONSE_LINES, &n);
   double h = 0.5 * m->bridge.width;
   bd_range r = {-h, h, 0, 0};
-  for (size_t i = 0; st == BD_OK && i < n; ++i) {
-    bd_path p;
-    bd_in_path_index(p, path, i);
-    st = bd_in_quantity(in, cJSON_GetArrayItem(j, (int)i), p, "m", r,
-                        &m->analysis.response_line[i]);
-  }
+  size_t n = 0;
+  bd_status st = parse_lengths(in, analysis, "response_lines",
+                               "an array of transverse positions y across the deck", 1,
+                               BD_MAX_RESPONSE_LINES, r, m->analysis.response_line, &n);
   m->analysis.n_response_lines = n;
   /* left (+b/2) first, the order of the default lines, on which the tie rule
      of the governing point rests (bd_deck_resp_governing) */
