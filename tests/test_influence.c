@@ -353,6 +353,40 @@ static void test_errors(void) {
   bd_test(e.max == 0.0 && e.min == 0.0, "NULL-safe extreme");
 }
 
+/* bd_influence_extremes shares each axle position's element search among a
+ * batch of sections; every section must get bd_influence_extreme's result
+ * alone, bit for bit (the value and the front position: the same positions
+ * in the same order), for every kind, across the batch limit (70 sections)
+ * and for a range that starts inside the lines.  Fails if a batch mixes up
+ * its sections or the order of the positions. */
+static void test_extremes_batch(void) {
+  const double spans[3] = {12.0, 16.0, 12.0};
+  bd_bridge b = bd_bridge_continuous(3, spans, 3e10, 1e4, 0.0);
+  double xs[70];
+  for (int i = 0; i < 70; i++) xs[i] = 40.0 * (double)i / 69.0;
+  const double sup[4] = {0.0, 1.0, 2.0, 3.0};
+  const double F[4] = {60e3, 120e3, 120e3, 90e3}, O[4] = {0.0, 3.5, 4.9, 31.0};
+  bd_response_kind kinds[4] = {BD_RESP_DEFLECTION, BD_RESP_MOMENT, BD_RESP_SHEAR,
+                               BD_RESP_REACTION};
+  for (int k = 0; k < 4; k++) {
+    size_t n = kinds[k] == BD_RESP_REACTION ? 4 : 70, s0 = kinds[k] == BD_RESP_REACTION ? 1 : 3;
+    bd_influence *il = make(&b, kinds[k], kinds[k] == BD_RESP_REACTION ? sup : xs, n, 20);
+    if (!il) return;
+    bd_extreme all[70];
+    size_t bad = 0;
+    bd_influence_extremes(il, s0, n - s0, F, O, 4, 0.0, all);
+    for (size_t s = s0; s < n; s++) {
+      bd_extreme one = bd_influence_extreme(il, s, F, O, 4, 0.0);
+      if (memcmp(&one, &all[s - s0], sizeof one) != 0) bad++;
+    }
+    bd_test_int((long)bad, 0, "kind %d: %zu batched extremes = one section's, bit for bit", k,
+                n - s0);
+    bd_influence_extremes(il, n, 1, F, O, 4, 0.0, all);
+    bd_test(all[0].max == 0.0 && all[0].min == 0.0, "kind %d: section out of range: zero", k);
+    bd_influence_free(il);
+  }
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   test_simple_span();
@@ -361,6 +395,7 @@ int main(void) {
   test_fixed();
   test_extremes_simple();
   test_extremes_two_spans();
+  test_extremes_batch();
   test_errors();
   return bd_test_summary();
 }

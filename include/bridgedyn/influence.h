@@ -72,6 +72,13 @@ typedef struct {
 bd_extreme bd_influence_extreme(const bd_influence *il, size_t s,
                                 const double *force, const double *offset,
                                 size_t n_axles, double step);
+/* bd_influence_extreme at the n sections s0 .. s0 + n - 1 into out[n]: the
+ * same results bit for bit, the positions common to all sections evaluated
+ * once for all of them (one element search per axle); no allocation.
+ * Sections out of range: every out[] is zero. */
+void bd_influence_extremes(const bd_influence *il, size_t s0, size_t n, const double *force,
+                           const double *offset, size_t n_axles, double step,
+                           bd_extreme *out);
 
 #ifdef __cplusplus
 }

@@ -376,37 +376,112 @@ static void refine(const vehicle_scan *v, double p, double h, double dir,
   consider(v, d, ex);
 }
 
-bd_extreme bd_influence_extreme(const bd_influence *il, size_t s,
-                                const double *force, const double *offset,
-                                size_t n_axles, double step) {
-  bd_extreme ex = {0.0, 0.0, 0.0, 0.0};
-  if (!il || s >= il->n_sec || !force || !offset || n_axles == 0) return ex;
-  double max_off = 0.0;
+/* Sections per batch of the scan in bd_influence_extremes (a stack array). */
+#define BD_INFLUENCE_BATCH 64
+
+/* The vehicle with its front axle at p, at the n sections s0.. at once: per
+ * axle one element search and one set of shape functions for all of them,
+ * then per section the same sum as vehicle_response (axles ascending, the
+ * same eval_in).  An axle off the bridge adds force * 0 there: a no-op (a
+ * sum that starts at +0 is never -0) unless the force is not finite, when
+ * it makes the NaN that vehicle_response makes. */
+static void vehicle_response_batch(const bd_influence *il, size_t s0, size_t n,
+                                   const double *force, const double *offset, size_t n_axles,
+                                   double p, double *r) {
+  for (size_t s = 0; s < n; s++) r[s] = 0.0;
+  for (size_t j = 0; j < n_axles; j++) {
+    double a = p - offset[j];
+    if (!(a >= 0.0 && a <= il->L)) {
+      double z = force[j] * 0.0;
+      if (!(z == 0.0))
+        for (size_t s = 0; s < n; s++) r[s] += z;
+      continue;
+    }
+    size_t e = bd_fe_find_element(il->x, il->n_nodes, a);
+    double h = il->x[e + 1] - il->x[e], N[4];
+    bd_fe_hermite((a - il->x[e]) / h, h, N, NULL, NULL, NULL);
+    for (size_t s = 0; s < n; s++) r[s] += force[j] * eval_in(il, s0 + s, e, h, N, a);
+  }
+}
+
+/* consider at the n sections s0.. at once (one position for all; v->s is
+ * not used). */
+static void consider_batch(const vehicle_scan *v, size_t s0, size_t n, double p, double *r,
+                           bd_extreme *ex) {
+  if (p < v->p_lo || p > v->p_hi) return;
+  vehicle_response_batch(v->il, s0, n, v->force, v->offset, v->n_axles, p, r);
+  for (size_t s = 0; s < n; s++) {
+    if (r[s] > ex[s].max) {
+      ex[s].max = r[s];
+      ex[s].front_max = p;
+    }
+    if (r[s] < ex[s].min) {
+      ex[s].min = r[s];
+      ex[s].front_min = p;
+    }
+  }
+}
+
+/* bd_influence_extremes for at most BD_INFLUENCE_BATCH sections: every
+ * section sees the positions of bd_influence_extreme in its order (the scan,
+ * then per axle the nodes and the section's own pair, then the refinement),
+ * so each result is the one section's alone, bit for bit; the positions
+ * common to all sections are evaluated for all at once. */
+static void extremes_batch(const bd_influence *il, size_t s0, size_t n, const double *force,
+                           const double *offset, size_t n_axles, double step,
+                           bd_extreme *out) {
+  double max_off = 0.0, r[BD_INFLUENCE_BATCH];
   for (size_t j = 0; j < n_axles; j++) max_off = fmax(max_off, offset[j]);
-  vehicle_scan v = {il, s, force, offset, n_axles, 0.0, il->L + max_off};
+  vehicle_scan v = {il, s0, force, offset, n_axles, 0.0, il->L + max_off};
   if (!(step > 0.0)) step = il->L / BD_INFLUENCE_STEP_DIVISOR;
   double range = v.p_hi - v.p_lo;
   size_t n_steps = (size_t)ceil(range / step);
   double h = range / (double)n_steps;
-  ex.max = ex.min = vehicle_response(il, s, force, offset, n_axles, 0.0);
-  for (size_t i = 0; i <= n_steps; i++) consider(&v, (double)i * h, &ex);
+  vehicle_response_batch(il, s0, n, force, offset, n_axles, 0.0, r);
+  for (size_t s = 0; s < n; s++) out[s] = (bd_extreme){r[s], 0.0, r[s], 0.0};
+  for (size_t i = 0; i <= n_steps; i++) consider_batch(&v, s0, n, (double)i * h, r, out);
   /* Exactly: every axle on every node, and just left of it (the one-sided
    * limit where an influence line jumps, e.g. the shear at the section). */
   double delta = 1e-9 * il->L;
   for (size_t j = 0; j < n_axles; j++) {
     for (size_t k = 0; k < il->n_nodes; k++) {
-      consider(&v, il->x[k] + offset[j], &ex);
-      consider(&v, il->x[k] + offset[j] - delta, &ex);
+      consider_batch(&v, s0, n, il->x[k] + offset[j], r, out);
+      consider_batch(&v, s0, n, il->x[k] + offset[j] - delta, r, out);
     }
     /* the section itself: the kink of a moment line, the jump of a shear
      * line (a section is not a mesh node, see section_functional) */
-    if (il->kind != BD_RESP_REACTION) {
-      consider(&v, il->sec_x[s] + offset[j], &ex);
-      consider(&v, il->sec_x[s] + offset[j] - delta, &ex);
+    if (il->kind == BD_RESP_REACTION) continue;
+    for (size_t s = 0; s < n; s++) {
+      v.s = s0 + s;
+      consider(&v, il->sec_x[s0 + s] + offset[j], &out[s]);
+      consider(&v, il->sec_x[s0 + s] + offset[j] - delta, &out[s]);
     }
   }
-  bd_extreme scan = ex;
-  refine(&v, scan.front_max, h, 1.0, &ex);
-  refine(&v, scan.front_min, h, -1.0, &ex);
+  for (size_t s = 0; s < n; s++) {
+    v.s = s0 + s;
+    bd_extreme scan = out[s];
+    refine(&v, scan.front_max, h, 1.0, &out[s]);
+    refine(&v, scan.front_min, h, -1.0, &out[s]);
+  }
+}
+
+void bd_influence_extremes(const bd_influence *il, size_t s0, size_t n, const double *force,
+                           const double *offset, size_t n_axles, double step,
+                           bd_extreme *out) {
+  if (!out) return;
+  for (size_t s = 0; s < n; s++) out[s] = (bd_extreme){0.0, 0.0, 0.0, 0.0};
+  if (!il || s0 >= il->n_sec || n > il->n_sec - s0 || !force || !offset || n_axles == 0)
+    return;
+  for (size_t b = 0; b < n; b += BD_INFLUENCE_BATCH) {
+    size_t nb = n - b < BD_INFLUENCE_BATCH ? n - b : BD_INFLUENCE_BATCH;
+    extremes_batch(il, s0 + b, nb, force, offset, n_axles, step, out + b);
+  }
+}
+
+bd_extreme bd_influence_extreme(const bd_influence *il, size_t s,
+                                const double *force, const double *offset,
+                                size_t n_axles, double step) {
+  bd_extreme ex;
+  bd_influence_extremes(il, s, 1, force, offset, n_axles, step, &ex);
   return ex;
 }

@@ -30,26 +30,41 @@ bd_status bd_response_check_vehicle(const char *fn, const double *force, const d
   return BD_OK;
 }
 
+/* Sections per task of compute_static: bd_influence_extremes shares the
+ * element search of each axle position among a block's sections. */
+#define BD_RESPONSE_STATIC_BLOCK 16
+
 /* Exact static extremes of the vehicle at every section and support
- * (bd_influence_extreme: all positions), kept in r->st_* with the vehicle as
+ * (bd_influence_extremes: all positions), kept in r->st_* with the vehicle as
  * the cache key: they do not depend on the speed, so a sweep pays for them
  * once (and its threads once, through bd_response_prepare_static and
- * bd_response_clone).  The sections are independent: OpenMP shares them out
- * when the caller is not already in a parallel region. */
+ * bd_response_clone).  The sections are independent: OpenMP shares out the
+ * blocks of sections (deflections, then moments) when the caller is not
+ * already in a parallel region. */
 static void compute_static(bd_response *r, const double *force, const double *offset,
                            size_t n) {
-#pragma omp parallel for schedule(dynamic, 8)
-  for (long s = 0; s < (long)r->ns; s++) {
-    r->st_wmax[s] = bd_influence_extreme(r->il_w, (size_t)s, force, offset, n, 0.0).max;
-    bd_extreme e = bd_influence_extreme(r->il_m, (size_t)s, force, offset, n, 0.0);
-    r->st_mmax[s] = e.max;
-    r->st_mmin[s] = e.min;
+  long nb = (long)((r->ns + BD_RESPONSE_STATIC_BLOCK - 1) / BD_RESPONSE_STATIC_BLOCK);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long task = 0; task < 2 * nb; task++) {
+    size_t s0 = (size_t)(task % nb) * BD_RESPONSE_STATIC_BLOCK;
+    size_t cnt = r->ns - s0 < BD_RESPONSE_STATIC_BLOCK ? r->ns - s0 : BD_RESPONSE_STATIC_BLOCK;
+    bd_extreme e[BD_RESPONSE_STATIC_BLOCK];
+    bd_influence_extremes(task < nb ? r->il_w : r->il_m, s0, cnt, force, offset, n, 0.0, e);
+    for (size_t s = 0; s < cnt; s++) {
+      if (task < nb) {
+        r->st_wmax[s0 + s] = e[s].max;
+      } else {
+        r->st_mmax[s0 + s] = e[s].max;
+        r->st_mmin[s0 + s] = e[s].min;
+      }
+    }
   }
   for (size_t k = 0; k < r->nsup; k++) r->st_rmax[k] = r->st_rmin[k] = 0.0;
+  bd_extreme e[BD_MAX_SPANS + 1];
+  bd_influence_extremes(r->il_r, 0, r->n_rs, force, offset, n, 0.0, e);
   for (size_t k = 0; k < r->n_rs; k++) {
-    bd_extreme e = bd_influence_extreme(r->il_r, k, force, offset, n, 0.0);
-    r->st_rmax[r->rs_idx[k]] = e.max;
-    r->st_rmin[r->rs_idx[k]] = e.min;
+    r->st_rmax[r->rs_idx[k]] = e[k].max;
+    r->st_rmin[r->rs_idx[k]] = e[k].min;
   }
 }
 
