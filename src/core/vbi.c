@@ -75,6 +75,7 @@ void bd_vbi_ws_free(ws_t *w) {
   free(w->zeta);
   free(w->Mv);
   free(w->Cv);
+  free(w->Cvt);
   free(w->Kv);
   free(w->block);
   free(w->phi);
@@ -244,10 +245,14 @@ static bd_status ws_alloc(ws_t *w, size_t nmax) {
   w->zeta = calloc(w->nm + 1, sizeof(double));
   w->Mv = calloc(nv + 1, sizeof(double));
   w->Cv = calloc(nv * nv + 1, sizeof(double));
+  w->Cvt = calloc(nv * nv + 1, sizeof(double));
   w->Kv = calloc(nv * nv + 1, sizeof(double));
   w->block = calloc(7 * (n + 1) + nmax, sizeof(double));
   w->u = w->block;
   w->phi = calloc(w->ncont * w->nm + 1, sizeof(double));
+  w->phz = w->phz_buf[0]; /* phi and phi0 start zero */
+  w->phz0 = w->phz_buf[1];
+  memset(w->phz_buf, 1, sizeof w->phz_buf);
   w->dphi = calloc(w->ncont * w->nm + 1, sizeof(double));
   w->Ad = calloc(nmax * nmax, sizeof(double));
   w->bd = calloc(nmax, sizeof(double));
@@ -275,7 +280,7 @@ static bd_status ws_alloc(ws_t *w, size_t nmax) {
   w->ex_piv = calloc(w->ncont + 1, sizeof(size_t));
   w->bk_idx = calloc(4 * nmax + 1, sizeof(size_t));
   w->bk_inv = calloc(2 * nmax * nmax + 1, sizeof(double));
-  if (!w->omega || !w->zeta || !w->Mv || !w->Cv || !w->Kv || !w->block || !w->phi ||
+  if (!w->omega || !w->zeta || !w->Mv || !w->Cv || !w->Cvt || !w->Kv || !w->block || !w->phi ||
       !w->dphi || !w->Ad || !w->bd || !w->tmp || !w->scratch || !w->piv || !w->sc_d ||
       !w->sc_cappiv || !w->phi0 || !w->dphi0 || !w->ex_coef || !w->ex_coef2 || !w->ex_qf ||
       !w->ex_z || !w->ex_piv || !w->bk_idx || !w->bk_inv)
@@ -305,12 +310,14 @@ void bd_vbi_sink_accept(ws_t *w, bd_vbi_sink *s, double t) {
     const contact_t *C = &w->con[c];
     w->x_hist[c] = C->x;
     w->f_hist[c] = C->F;
-    double wc = 0.0;
-    if (w->nm && on_bridge(w, C->x)) {
-      const double *ph = w->phi0 + c * w->nm; /* accepted positions */
-      for (size_t i = 0; i < w->nm; i++) wc += ph[i] * w->u[i];
+    if (s->hist) { /* the ground under the tyre: for the history only */
+      double wc = 0.0;
+      if (w->nm && on_bridge(w, C->x)) {
+        const double *ph = w->phi0 + c * w->nm; /* accepted positions */
+        for (size_t i = 0; i < w->nm; i++) wc += ph[i] * w->u[i];
+      }
+      w->g_hist[c] = wc - C->r;
     }
-    w->g_hist[c] = wc - C->r;
     if ((!has_bridge(w) || on_bridge(w, C->x)) && C->F > s->out->max_force[c]) s->out->max_force[c] = C->F;
   }
   for (size_t k = 0; k < w->nveh; k++) {
@@ -344,7 +351,7 @@ void bd_vbi_sink_accept(ws_t *w, bd_vbi_sink *s, double t) {
 int bd_vbi_vehicle_done(const ws_t *w, size_t k) {
   const vrun_t *R = &w->veh[k];
   if (R->stopped) return 1;
-  double S = bd_vehicle_length(&R->in->vehicle);
+  double S = R->length;
   if (R->in->direction < 0) return R->x + S < 0.0;
   return R->x - S > w->L;
 }
@@ -458,11 +465,15 @@ bd_status bd_vbi_ws_setup(ws_t *w, const bd_vbi_bridge *br, const bd_road *road,
                           "travelling +x, >= %g m travelling -x), got %g m",
                           w->L, x0);
     R->x = x0;
+    R->dir = dir < 0 ? -1.0 : 1.0; /* once: the step reads these per contact */
+    R->length = bd_vehicle_length(&veh[k].vehicle);
     R->x_start = x0;
     R->v = veh[k].speed;
     dof += bd_vehicle_dofs(&veh[k].vehicle) + (roll[k] ? bd_vehicle_roll_dofs(&veh[k].vehicle) : 0);
     c0 += R->nc;
   }
+  for (size_t i = 0; i < w->nv; i++) /* C by columns (assemble_rhs) */
+    for (size_t j = 0; j < w->nv; j++) w->Cvt[j * w->nv + i] = w->Cv[i * w->nv + j];
   bd_vbi_live_update(w);
   return BD_OK;
 }

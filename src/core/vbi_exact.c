@@ -109,9 +109,10 @@ static void blocks_build(ws_t *w) {
   w->bk_n = nb;
 }
 
-/* LU of each block and its explicit inverse (a step then costs one small
- * matrix-vector product per vehicle instead of the triangular solves of the
- * whole block).  Returns 1 on a zero pivot. */
+/* LU of each block and its explicit inverse, stored by columns (a step then
+ * costs one small matrix-vector product per vehicle instead of the
+ * triangular solves of the whole block, bd_vbi_cols_dot_add).  Returns 1 on
+ * a zero pivot. */
 static int blocks_factor(ws_t *w) {
   size_t nloc = w->nloc;
   double *e = w->tmp, *col = w->tmp + nloc;
@@ -126,7 +127,7 @@ static int blocks_factor(ws_t *w) {
       memset(e, 0, n * sizeof *e);
       e[q] = 1.0;
       bd_vbi_lu_solve(lu, n, w->bk_piv, e, col);
-      for (size_t p = 0; p < n; p++) inv[p * n + q] = col[p];
+      memcpy(inv + q * n, col, n * sizeof *col); /* by columns (vehicle_solve) */
     }
   }
   return 0;
@@ -147,7 +148,7 @@ static void vehicle_solve(ws_t *w, const double *b, double *y) {
       g[q] = b[idx[q]];
       s[q] = 0.0;
     }
-    bd_vbi_rows_dot_add(w->bk_inv + w->bk_ioff[k], n, g, n, s);
+    bd_vbi_cols_dot_add(w->bk_inv + w->bk_ioff[k], n, g, n, n, s);
     for (size_t p = 0; p < n; p++) y[idx[p]] = s[p];
   }
 }
@@ -166,7 +167,7 @@ static void vehicle_column(ws_t *w, size_t R, double *z) {
   const size_t *idx = w->bk_idx + w->bk_off[k];
   const double *inv = w->bk_inv + w->bk_ioff[k];
   memset(z, 0, nloc * sizeof *z);
-  for (size_t p = 0; p < n; p++) z[idx[p]] = inv[p * n + pR];
+  for (size_t p = 0; p < n; p++) z[idx[p]] = inv[pR * n + p]; /* column pR */
 }
 
 /* Factorise the vehicle block (tyres on rigid ground), per vehicle unless

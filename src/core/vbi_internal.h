@@ -78,6 +78,8 @@ typedef struct {
   size_t pitch_dof[BD_VEHICLE_MAX_BODIES];
   int detached;             /* on its own clock (vbi_multirate.c): the common
                                step holds its state, position and events */
+  double dir;               /* +1 travelling +x, -1 travelling -x (in->direction) */
+  double length;            /* bd_vehicle_length of in->vehicle [m] */
 } vrun_t;
 
 typedef struct bd_vbi_approach bd_vbi_approach; /* vbi_approach.c */
@@ -104,6 +106,7 @@ typedef struct {
   double *omega, *zeta;
   /* vehicle internal: diag mass, dense C, K (n_v x n_v) */
   double *Mv, *Cv, *Kv;
+  double *Cvt;               /* C transposed (by columns, for bd_vbi_cols_dot_add) */
   /* state */
   double *u, *v, *a, *u1, *v1, *a1;
   double *lam;               /* multipliers of the last solve */
@@ -111,6 +114,12 @@ typedef struct {
   /* per contact modal values at the trial positions, ncont x nm, and at the
    * accepted positions (phi0, dphi0; swapped on accept) */
   double *phi, *dphi, *phi0, *dphi0;
+  /* per contact: 1 while its rows of phi and dphi (phz) or of phi0 and
+   * dphi0 (phz0) hold zeros only (off the bridge); swapped with them.  The
+   * rows of a contact off the bridge are then not cleared again, and the
+   * products with them skipped (B_dot, D_dot: a sum of zeros) */
+  unsigned char *phz, *phz0;
+  unsigned char phz_buf[2][BD_VBI_MAX_CONTACTS];
   /* linear system */
   double *Ad, *bd;
   size_t *piv;               /* LU row pivots */
@@ -281,30 +290,67 @@ static inline nm_coef newmark(double h) {
   return c;
 }
 
-/* s[p] += sum_q A[p lda + q] x[q] for p, q < n, q ascending per row (the
- * order of one dot product), four rows at once: independent sums instead
- * of one chain of dependent additions per row. */
-static inline void bd_vbi_rows_dot_add(const double *A, size_t lda, const double *x, size_t n,
-                                       double *s) {
+/* s[p] += sum_q At[q ldt + p] x[q] for p < np, q < nq: the product with a
+ * matrix stored by columns (column q at At + q ldt), q ascending per row:
+ * the order of one dot product, so the same rounding as the row-by-row
+ * product.  Eight rows at a time, then four, two and one: independent sums
+ * that the compiler keeps in vector registers, one load of x[q] for all of
+ * them (the row-major form, four rows at once, took about twice the
+ * instructions, and its leftover rows ran as one chain of additions). */
+static inline void bd_vbi_cols_dot_add(const double *restrict At, size_t ldt,
+                                       const double *restrict x, size_t nq, size_t np,
+                                       double *restrict s) {
   size_t p = 0;
-  for (; p + 4 <= n; p += 4) {
-    const double *r0 = A + p * lda, *r1 = r0 + lda, *r2 = r1 + lda, *r3 = r2 + lda;
-    double s0 = s[p], s1 = s[p + 1], s2 = s[p + 2], s3 = s[p + 3];
-    for (size_t q = 0; q < n; q++) {
-      s0 += r0[q] * x[q];
-      s1 += r1[q] * x[q];
-      s2 += r2[q] * x[q];
-      s3 += r3[q] * x[q];
+  for (; p + 8 <= np; p += 8) {
+    double a0 = s[p], a1 = s[p + 1], a2 = s[p + 2], a3 = s[p + 3];
+    double a4 = s[p + 4], a5 = s[p + 5], a6 = s[p + 6], a7 = s[p + 7];
+    for (size_t q = 0; q < nq; q++) {
+      const double *c = At + q * ldt + p, xq = x[q];
+      a0 += c[0] * xq;
+      a1 += c[1] * xq;
+      a2 += c[2] * xq;
+      a3 += c[3] * xq;
+      a4 += c[4] * xq;
+      a5 += c[5] * xq;
+      a6 += c[6] * xq;
+      a7 += c[7] * xq;
     }
-    s[p] = s0;
-    s[p + 1] = s1;
-    s[p + 2] = s2;
-    s[p + 3] = s3;
+    s[p] = a0;
+    s[p + 1] = a1;
+    s[p + 2] = a2;
+    s[p + 3] = a3;
+    s[p + 4] = a4;
+    s[p + 5] = a5;
+    s[p + 6] = a6;
+    s[p + 7] = a7;
   }
-  for (; p < n; p++) {
-    const double *r = A + p * lda;
+  for (; p + 4 <= np; p += 4) {
+    double a0 = s[p], a1 = s[p + 1], a2 = s[p + 2], a3 = s[p + 3];
+    for (size_t q = 0; q < nq; q++) {
+      const double *c = At + q * ldt + p, xq = x[q];
+      a0 += c[0] * xq;
+      a1 += c[1] * xq;
+      a2 += c[2] * xq;
+      a3 += c[3] * xq;
+    }
+    s[p] = a0;
+    s[p + 1] = a1;
+    s[p + 2] = a2;
+    s[p + 3] = a3;
+  }
+  for (; p + 2 <= np; p += 2) {
+    double a0 = s[p], a1 = s[p + 1];
+    for (size_t q = 0; q < nq; q++) {
+      const double *c = At + q * ldt + p, xq = x[q];
+      a0 += c[0] * xq;
+      a1 += c[1] * xq;
+    }
+    s[p] = a0;
+    s[p + 1] = a1;
+  }
+  for (; p < np; p++) {
     double a = s[p];
-    for (size_t q = 0; q < n; q++) a += r[q] * x[q];
+    for (size_t q = 0; q < nq; q++) a += At[q * ldt + p] * x[q];
     s[p] = a;
   }
 }
@@ -312,8 +358,7 @@ static inline void bd_vbi_rows_dot_add(const double *A, size_t lda, const double
 /* Speed of a contact point along x (signed by the direction) [m/s]. */
 static inline double contact_speed(const ws_t *w, const contact_t *C) {
   const vrun_t *R = &w->veh[C->veh];
-  double dir = R->in->direction < 0 ? -1.0 : 1.0;
-  return dir * R->v1;
+  return R->dir * R->v1;
 }
 
 static inline int has_bridge(const ws_t *w) { return w->m || w->deck; }

@@ -21,7 +21,7 @@ void bd_vbi_kinematics_trial(ws_t *w, double t0, double h) {
       R->v1 = R->stopped ? 0.0 : R->v;
       continue;
     }
-    double dir = in->direction < 0 ? -1.0 : 1.0;
+    double dir = R->dir;
     if (in->braking && isnan(R->t_brake) && dir * (R->x - in->brake_x) >= 0.0)
       R->t_brake1 = t0; /* passes brake_x: brakes from this step on */
     if (isnan(R->t_brake1)) {
@@ -68,14 +68,15 @@ void bd_vbi_contacts_trial(ws_t *w) {
     size_t c = w->live[l];
     contact_t *C = &w->con[c];
     const vrun_t *R = &w->veh[C->veh];
-    double dir = R->in->direction < 0 ? -1.0 : 1.0;
-    C->x1 = R->x1 - dir * R->in->vehicle.axle[C->axle].x;
+    C->x1 = R->x1 - R->dir * R->in->vehicle.axle[C->axle].x;
     bd_road_eval(w->road, C->x1, &C->r1, &C->s1);
     double *ph = w->phi + c * w->nm, *dph = w->dphi + c * w->nm;
     if (w->nm && on_bridge(w, C->x1)) {
       bd_vbi_contact_modes(w, C, C->x1, ph, dph);
-    } else {
+      w->phz[c] = 0;
+    } else if (!w->phz[c]) {
       for (size_t i = 0; i < w->nm; i++) ph[i] = dph[i] = 0.0;
+      w->phz[c] = 1;
     }
   }
 }

@@ -22,11 +22,12 @@
 /* assembly                                                            */
 
 /* Contact vector B (bridge part -phi when the bridge is active, axle +1)
- * dotted with x. */
+ * dotted with x (the bridge part skipped while the contact's row is zero:
+ * off the bridge, w->phz). */
 static double B_dot(const ws_t *w, size_t c, const double *x) {
   const contact_t *C = &w->con[c];
   double s = x[C->dof];
-  if (w->active) {
+  if (w->active && !w->phz[c]) {
     const double *ph = w->phi + c * w->nm;
     for (size_t i = 0; i < w->nm; i++) s -= ph[i] * x[i];
   }
@@ -35,7 +36,7 @@ static double B_dot(const ws_t *w, size_t c, const double *x) {
 
 static double D_dot(const ws_t *w, size_t c, double vc, const double *x) {
   double s = 0.0;
-  if (w->active) {
+  if (w->active && !w->phz[c]) {
     const double *dph = w->dphi + c * w->nm;
     for (size_t i = 0; i < w->nm; i++) s -= vc * dph[i] * x[i];
   }
@@ -159,8 +160,8 @@ void bd_vbi_assemble_rhs(ws_t *w, double t1, double h) {
       size_t i = gi - w->nm;
       w->tmp2[i] = w->Mv[i] * (k.a0 * w->u[gi] + k.a2 * w->v[gi] + k.a3 * w->a[gi]);
     }
-    bd_vbi_rows_dot_add(w->Cv + (j0 - w->nm) * (w->nv + 1), w->nv, y + j0, j1 - j0,
-                     w->tmp2 + (j0 - w->nm));
+    bd_vbi_cols_dot_add(w->Cvt + (j0 - w->nm) * (w->nv + 1), w->nv, y + j0, j1 - j0, j1 - j0,
+                        w->tmp2 + (j0 - w->nm));
     for (size_t gi = j0; gi < j1; gi++) rhs_add(w, gi, w->tmp2[gi - w->nm]);
   }
   for (size_t l = 0; l < w->n_live; l++) { /* not the detached vehicles: held */
@@ -451,6 +452,7 @@ static void accept(ws_t *w) {
   t = w->a; w->a = w->a1; w->a1 = t;
   t = w->phi0; w->phi0 = w->phi; w->phi = t; /* modal values at the accepted positions */
   t = w->dphi0; w->dphi0 = w->dphi; w->dphi = t;
+  unsigned char *z = w->phz0; w->phz0 = w->phz; w->phz = z;
   for (size_t k = 0; k < w->nveh; k++) {
     vrun_t *R = &w->veh[k];
     R->x = R->x1;
@@ -660,6 +662,7 @@ bd_status bd_vbi_step_initial(ws_t *w, bd_vbi_result *out, bd_error *err) {
   /* the accepted positions are the start positions */
   memcpy(w->phi0, w->phi, w->ncont * w->nm * sizeof(double));
   memcpy(w->dphi0, w->dphi, w->ncont * w->nm * sizeof(double));
+  memcpy(w->phz0, w->phz, w->ncont);
   size_t bounce_dof[BD_VBI_MAX_VEHICLES];
   double bounce_val[BD_VBI_MAX_VEHICLES];
   size_t nb = initial_bounces(w, bounce_dof, bounce_val);
