@@ -247,24 +247,11 @@ static void zero(double *a, size_t n) {
 /* Closed form: sin(k t), cos(k t) by rotation recurrence (one sin/cos per
  * call instead of one per mode; error grows like k * eps, harmless for the
  * few tens of modes kept).  The wave numbers come from the table (cf_k,
- * cf_ak: the same products as computed here before, so the same bits); the
- * shapes and slopes alone (an axle's contact, every step) take a loop of
- * their own without the tests of the other outputs. */
+ * cf_ak: the same products as computed here before, so the same bits). */
 static void eval_closed(const bd_modes *m, double x, double *phi, double *dphi,
                         double *ddphi, double *mom, double *shear) {
   double t = M_PI * x / m->L, c1 = cos(t), s1 = sin(t);
   double c = c1, s = s1, A = m->cf_amp;
-  if (phi && !ddphi && !mom && !shear) {
-    const double *ak = m->cf_ak;
-    for (size_t i = 0; i < m->n_modes; i++) {
-      phi[i] = A * s;
-      if (dphi) dphi[i] = ak[i] * c;
-      double cn = c * c1 - s * s1;
-      s = s * c1 + c * s1;
-      c = cn;
-    }
-    return;
-  }
   for (size_t i = 0; i < m->n_modes; i++) {
     double k = m->cf_k[i];
     if (phi) phi[i] = A * s;
@@ -272,6 +259,32 @@ static void eval_closed(const bd_modes *m, double x, double *phi, double *dphi,
     if (ddphi) ddphi[i] = -A * k * k * s;
     if (mom) mom[i] = m->cf_EI * A * k * k * s;
     if (shear) shear[i] = m->cf_EI * A * k * k * k * c;
+    double cn = c * c1 - s * s1;
+    s = s * c1 + c * s1;
+    c = cn;
+  }
+}
+
+/* The closed form's shapes and slopes alone (an axle's contact, every step
+ * of a crossing): the recurrence of eval_closed, the same operations in the
+ * same order, in loops without the tests of the other outputs. */
+static void closed_shapes(const bd_modes *m, double x, double *phi, double *dphi) {
+  double t = M_PI * x / m->L, c1 = cos(t), s1 = sin(t);
+  double c = c1, s = s1, A = m->cf_amp;
+  const double *ak = m->cf_ak;
+  size_t n = m->n_modes;
+  if (!dphi) {
+    for (size_t i = 0; i < n; i++) {
+      phi[i] = A * s;
+      double cn = c * c1 - s * s1;
+      s = s * c1 + c * s1;
+      c = cn;
+    }
+    return;
+  }
+  for (size_t i = 0; i < n; i++) {
+    phi[i] = A * s;
+    dphi[i] = ak[i] * c;
     double cn = c * c1 - s * s1;
     s = s * c1 + c * s1;
     c = cn;
@@ -310,7 +323,9 @@ static void eval_any(const bd_modes *m, double x, double *phi, double *dphi,
     zero(shear, m->n_modes);
     return;
   }
-  if (m->method == BD_MODES_CLOSED_FORM)
+  if (m->method == BD_MODES_CLOSED_FORM && phi && !ddphi && !mom && !shear)
+    closed_shapes(m, x, phi, dphi);
+  else if (m->method == BD_MODES_CLOSED_FORM)
     eval_closed(m, x, phi, dphi, ddphi, mom, shear);
   else
     eval_fe(m, x, phi, dphi, ddphi, mom, shear);

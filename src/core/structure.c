@@ -43,8 +43,12 @@ void bd_structure_eval(const bd_structure *s, bd_load_point p, double *phi, doub
 
 void bd_structure_eval_axle(const bd_structure *s, double x, const double *y, size_t n_lines,
                             double *phi, double *dphi) {
+  if (s->beam) { /* every step of a crossing: straight to the beam's modes */
+    bd_modes_eval(s->beam, x, phi, dphi, NULL);
+    return;
+  }
   bd_structure_eval(s, (bd_load_point){x, y[0]}, phi, dphi);
-  if (s->beam || n_lines < 2) return;
+  if (n_lines < 2) return;
   size_t nm = bd_structure_modes(s);
   double p2[BD_MAX_MODES], d2[BD_MAX_MODES];
   bd_structure_eval(s, (bd_load_point){x, y[1]}, p2, dphi ? d2 : NULL);

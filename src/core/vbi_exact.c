@@ -209,22 +209,50 @@ static bd_status factor_vehicle(ws_t *w, double t1, double h, bd_error *err) {
   return BD_OK;
 }
 
+/* The modal force f[i] = sum_j F_j p_j[i] of n contact forces F_j with
+ * modal values p_j[nm], each sum from 0.0 in ascending j (as added into a
+ * zeroed array: 0.0 + -0.0 is +0.0); two forces per pass over the modes. */
+static void modal_force(double *f, size_t nm, const double *F, const double *const *p,
+                        size_t n) {
+  if (n == 0) {
+    memset(f, 0, nm * sizeof *f);
+    return;
+  }
+  size_t j = 1;
+  double F0 = F[0];
+  const double *p0 = p[0];
+  if (n == 1) {
+    for (size_t i = 0; i < nm; i++) f[i] = 0.0 + F0 * p0[i];
+    return;
+  }
+  double F1 = F[1];
+  const double *p1 = p[1];
+  for (size_t i = 0; i < nm; i++) f[i] = 0.0 + F0 * p0[i] + F1 * p1[i];
+  for (j = 2; j + 2 <= n; j += 2) {
+    F0 = F[j], F1 = F[j + 1], p0 = p[j], p1 = p[j + 1];
+    for (size_t i = 0; i < nm; i++) f[i] = f[i] + F0 * p0[i] + F1 * p1[i];
+  }
+  if (j == n) return;
+  F0 = F[j], p0 = p[j];
+  for (size_t i = 0; i < nm; i++) f[i] += F0 * p0[i];
+}
+
 /* Free response of the modes over the step: start state and start force
  * (accepted contact forces at the accepted positions), plus the constant
  * axle forces at the end. */
 static void free_response(ws_t *w, const bd_sdof_coef *cf) {
-  size_t nm = w->nm;
+  size_t nm = w->nm, n0 = 0, nk = 0;
   double *f0 = w->ex_f, *fk = w->ex_f + nm;
-  memset(f0, 0, 2 * nm * sizeof *f0);
+  double F0[BD_VBI_MAX_CONTACTS], Fk[BD_VBI_MAX_CONTACTS];
+  const double *p0[BD_VBI_MAX_CONTACTS], *pk[BD_VBI_MAX_CONTACTS];
   for (size_t l = 0; l < w->n_live; l++) {
     size_t c = w->live[l];
     const contact_t *C = &w->con[c];
-    const double *p0 = w->phi0 + c * nm, *p1 = w->phi + c * nm;
-    if (C->F != 0.0 && on_bridge(w, C->x))
-      for (size_t i = 0; i < nm; i++) f0[i] += C->F * p0[i];
-    if (C->dof == NONE && on_bridge(w, C->x1))
-      for (size_t i = 0; i < nm; i++) fk[i] += C->P * p1[i];
+    if (C->F != 0.0 && on_bridge(w, C->x)) F0[n0] = C->F, p0[n0++] = w->phi0 + c * nm;
+    if (C->dof == NONE && on_bridge(w, C->x1)) Fk[nk] = C->P, pk[nk++] = w->phi + c * nm;
   }
+  modal_force(f0, nm, F0, p0, n0);
+  modal_force(fk, nm, Fk, pk, nk);
   for (size_t i = 0; i < nm; i++) {
     const bd_sdof_coef *k = &cf[i];
     double q0 = w->u[i], v0 = w->v[i];
@@ -233,34 +261,40 @@ static void free_response(ws_t *w, const bd_sdof_coef *cf) {
   }
 }
 
-/* G[b] = x.rows_b and K[b] = y.rows_b (rows_b = rows + list[b] n), each a
- * dot product in ascending order, both in one pass over the row. */
-static void dots2(const double *x, const double *y, const double *rows, const size_t *list,
-                  size_t m, size_t n, double *G, double *K) {
-  for (size_t b = 0; b < m; b++) {
+/* Entry W_ab of A_vF from G_ab and K_ab (rigid tyre: its constraint row). */
+static inline double coupling(const contact_t *C, double g, double k) {
+  return C->rigid ? -g : -(C->kt * g + C->ct * k);
+}
+
+/* Row a of the couplings: W_ab = coupling(G_ab, K_ab) with G_ab = x.rows_b
+ * and K_ab = y.rows_b (rows_b = rows + list[b] n), each dot product in
+ * ascending order.  Two contacts b per pass over the modes: four
+ * independent sums that share the loads of x and y. */
+static void coupling_row(const contact_t *C, const double *x, const double *y,
+                         const double *rows, const size_t *list, size_t m, size_t n,
+                         double *Wa) {
+  size_t b = 0;
+  for (; b + 2 <= m; b += 2) {
+    const double *p0 = rows + list[b] * n, *p1 = rows + list[b + 1] * n;
+    double g0 = 0.0, k0 = 0.0, g1 = 0.0, k1 = 0.0;
+    for (size_t i = 0; i < n; i++) {
+      g0 += x[i] * p0[i];
+      k0 += y[i] * p0[i];
+      g1 += x[i] * p1[i];
+      k1 += y[i] * p1[i];
+    }
+    Wa[b] = coupling(C, g0, k0);
+    Wa[b + 1] = coupling(C, g1, k1);
+  }
+  if (b < m) {
     const double *pb = rows + list[b] * n;
     double g = 0.0, k = 0.0;
     for (size_t i = 0; i < n; i++) {
       g += x[i] * pb[i];
       k += y[i] * pb[i];
     }
-    G[b] = g;
-    K[b] = k;
+    Wa[b] = coupling(C, g, k);
   }
-}
-
-/* a.b, a.c and d.b, each in ascending order, in one pass. */
-static void dot3(const double *a, const double *b, const double *c, const double *d, size_t n,
-                 double *ab, double *ac, double *db) {
-  double s0 = 0.0, s1 = 0.0, s2 = 0.0;
-  for (size_t i = 0; i < n; i++) {
-    s0 += a[i] * b[i];
-    s1 += a[i] * c[i];
-    s2 += d[i] * b[i];
-  }
-  *ab = s0;
-  *ac = s1;
-  *db = s2;
 }
 
 /* The contacts coupled to the bridge, their G/K couplings W (the rows of
@@ -274,19 +308,22 @@ static size_t couple(ws_t *w, const bd_sdof_coef *cf, double h) {
     if (C->dof != NONE && C->contact && on_bridge(w, C->x1)) w->ex_list[m++] = c;
   }
   double *dk = w->scratch, *d2k = w->scratch + nm; /* d_i phi_a, work */
+  const double *qf = w->ex_qf, *vf = w->ex_vf;
   for (size_t a = 0; a < m; a++) {
     const contact_t *C = &w->con[w->ex_list[a]];
     const double *pa = w->phi + w->ex_list[a] * nm, *dpa = w->dphi + w->ex_list[a] * nm;
     double va = contact_speed(w, C);
+    /* one pass over the modes: the factors of G, K and the three dot
+     * products of the bridge motion under a (phi.qf, phi.vf, phi'.qf) */
+    double wq = 0.0, wv = 0.0, wd = 0.0;
     for (size_t i = 0; i < nm; i++) {
       dk[i] = cf[i].d * pa[i];
       d2k[i] = cf[i].d2 * pa[i] + va * cf[i].d * dpa[i];
+      wq += pa[i] * qf[i];
+      wv += pa[i] * vf[i];
+      wd += dpa[i] * qf[i];
     }
-    double G[BD_VBI_MAX_CONTACTS], K[BD_VBI_MAX_CONTACTS];
-    dots2(dk, d2k, w->phi, w->ex_list, m, nm, G, K);
-    for (size_t b = 0; b < m; b++) w->ex_W[a * m + b] = C->rigid ? -G[b] : -(C->kt * G[b] + C->ct * K[b]);
-    double wq, wv, wd;
-    dot3(pa, w->ex_qf, w->ex_vf, dpa, nm, &wq, &wv, &wd);
+    coupling_row(C, dk, d2k, w->phi, w->ex_list, m, nm, w->ex_W + a * m);
     wv += va * wd;
     size_t R = w->ex_rc[w->ex_list[a]];
     if (C->rigid) {
@@ -303,53 +340,85 @@ static size_t couple(ws_t *w, const bd_sdof_coef *cf, double h) {
   return m;
 }
 
+/* z[i] -= Z_e[i] s_e for e = 0..q-1 in ascending order, at the rows
+ * i = idx[0..n) (idx NULL: rows 0..n-1).  Two columns per pass over the
+ * rows: ((z - Z_0 s_0) - Z_1 s_1) are the two subtractions in order. */
+static void sub_columns(double *z, const size_t *idx, size_t n, const double *const *Z,
+                        const double *s, size_t q) {
+  size_t e = 0;
+  for (; e + 2 <= q; e += 2) {
+    const double *Z0 = Z[e], *Z1 = Z[e + 1];
+    double s0 = s[e], s1 = s[e + 1];
+    if (!idx)
+      for (size_t i = 0; i < n; i++) z[i] = z[i] - Z0[i] * s0 - Z1[i] * s1;
+    else
+      for (size_t p = 0; p < n; p++) {
+        size_t i = idx[p];
+        z[i] = z[i] - Z0[i] * s0 - Z1[i] * s1;
+      }
+  }
+  if (e == q) return;
+  if (!idx)
+    for (size_t i = 0; i < n; i++) z[i] -= Z[e][i] * s[e];
+  else
+    for (size_t p = 0; p < n; p++) z[idx[p]] -= Z[e][idx[p]] * s[e];
+}
+
 /* Contact forces from the m x m Schur system, then the vehicle unknowns. */
 static int solve_forces(ws_t *w, size_t m) {
   size_t nloc = w->nloc;
   double *z = w->ex_y, *S = w->ex_S, t[BD_VBI_MAX_CONTACTS];
   if (m == 0) return 0;
+  const double *Z[BD_VBI_MAX_CONTACTS]; /* the columns Z_e of the coupled contacts */
+  for (size_t e = 0; e < m; e++) Z[e] = w->ex_z + w->ex_list[e] * nloc;
+  const double *W = w->ex_W;
   for (size_t a = 0; a < m; a++) {
     const contact_t *C = &w->con[w->ex_list[a]];
     size_t Ra = w->ex_rc[w->ex_list[a]];
-    double zw[BD_VBI_MAX_CONTACTS]; /* (Z^T W) row a, e ascending per entry */
-    for (size_t b = 0; b < m; b++) zw[b] = 0.0;
-    for (size_t e = 0; e < m; e++) {
-      double ze = w->ex_z[w->ex_list[e] * nloc + Ra];
-      const double *We = w->ex_W + e * m;
-      for (size_t b = 0; b < m; b++) zw[b] += ze * We[b];
+    double za[BD_VBI_MAX_CONTACTS], dg = w->ex_dg[a];
+    for (size_t e = 0; e < m; e++) za[e] = Z[e][Ra];
+    double zw[BD_VBI_MAX_CONTACTS]; /* (Z^T W)_ab, each sum e ascending, two b per pass */
+    size_t b = 0;
+    for (; b + 2 <= m; b += 2) {
+      double z0 = 0.0, z1 = 0.0;
+      for (size_t e = 0; e < m; e++) {
+        z0 += za[e] * W[e * m + b];
+        z1 += za[e] * W[e * m + b + 1];
+      }
+      zw[b] = z0, zw[b + 1] = z1;
     }
-    for (size_t b = 0; b < m; b++) {
-      double aff = (a == b ? 1.0 : 0.0) - (C->rigid ? 0.0 : w->ex_W[a * m + b]);
-      S[a * m + b] = aff - w->ex_dg[a] * zw[b];
+    if (b < m) {
+      double z0 = 0.0;
+      for (size_t e = 0; e < m; e++) z0 += za[e] * W[e * m + b];
+      zw[b] = z0;
     }
-    t[a] = w->ex_bf[a] - w->ex_dg[a] * z[Ra];
+    for (b = 0; b < m; b++) {
+      double aff = (a == b ? 1.0 : 0.0) - (C->rigid ? 0.0 : W[a * m + b]);
+      S[a * m + b] = aff - dg * zw[b];
+    }
+    t[a] = w->ex_bf[a] - dg * z[Ra];
   }
   if (bd_vbi_lu_factor(S, m, w->ex_piv)) return 1;
   bd_vbi_lu_solve(S, m, w->ex_piv, t, w->ex_F);
   double s[BD_VBI_MAX_CONTACTS];
   for (size_t e = 0; e < m; e++) { /* y = z - Z W F */
-    s[e] = 0.0;
-    for (size_t b = 0; b < m; b++) s[e] += w->ex_W[e * m + b] * w->ex_F[b];
+    double se = 0.0;
+    for (size_t b = 0; b < m; b++) se += W[e * m + b] * w->ex_F[b];
+    s[e] = se;
   }
-  if (w->bk_n == 0) {
-    for (size_t e = 0; e < m; e++) {
-      const double *Ze = w->ex_z + w->ex_list[e] * nloc;
-      for (size_t i = 0; i < nloc; i++) z[i] -= Ze[i] * s[e];
-    }
+  if (w->bk_n <= 1) { /* one block (or the dense LU): every row, all contacts */
+    sub_columns(z, NULL, nloc, Z, s, m);
     return 0;
   }
-  /* Z_e lives in its vehicle's block: per unknown of a block, the terms of
-   * that block's contacts in ascending e (the order of a sweep over e) */
+  /* Z_e lives in its vehicle's block: the unknowns of a block take the
+   * terms of that block's contacts only */
   for (size_t k = 0; k < w->bk_n; k++) {
-    size_t list[BD_VBI_MAX_CONTACTS], nk = 0;
+    const double *Zk[BD_VBI_MAX_CONTACTS];
+    double sk[BD_VBI_MAX_CONTACTS];
+    size_t nk = 0;
     for (size_t e = 0; e < m; e++)
-      if (w->bk_of[w->ex_rc[w->ex_list[e]]] == k) list[nk++] = e;
-    for (size_t p = w->bk_off[k]; p < w->bk_off[k + 1] && nk > 0; p++) {
-      size_t i = w->bk_idx[p];
-      double zi = z[i];
-      for (size_t a = 0; a < nk; a++) zi -= w->ex_z[w->ex_list[list[a]] * nloc + i] * s[list[a]];
-      z[i] = zi;
-    }
+      if (w->bk_of[w->ex_rc[w->ex_list[e]]] == k) Zk[nk] = Z[e], sk[nk++] = s[e];
+    sub_columns(z, w->bk_idx + w->bk_off[k], w->bk_off[k + 1] - w->bk_off[k], Zk, sk, nk);
   }
   return 0;
 }
@@ -360,21 +429,21 @@ static bd_status modal_update(ws_t *w, const bd_sdof_coef *cf, size_t m, double 
                               bd_error *err) {
   size_t nm = w->nm;
   double *df = w->ex_f; /* f1 - (known part): the coupled contact forces */
-  memset(df, 0, nm * sizeof *df);
-  for (size_t a = 0; a < m; a++) {
-    const double *pa = w->phi + w->ex_list[a] * nm;
-    for (size_t i = 0; i < nm; i++) df[i] += w->ex_F[a] * pa[i];
-  }
+  const double *pa[BD_VBI_MAX_CONTACTS];
+  for (size_t a = 0; a < m; a++) pa[a] = w->phi + w->ex_list[a] * nm;
+  modal_force(df, nm, w->ex_F, pa, m);
   const double *fk = w->ex_f + nm;
+  double bad = 0.0; /* x - x: 0 for a finite x, NaN for an infinite or NaN one */
   for (size_t i = 0; i < nm; i++) {
-    w->u1[i] = w->ex_qf[i] + cf[i].d * df[i];
-    w->v1[i] = w->ex_vf[i] + cf[i].d2 * df[i];
-    w->a1[i] = df[i] + fk[i] - 2.0 * w->zeta[i] * w->omega[i] * w->v1[i] -
-               w->omega[i] * w->omega[i] * w->u1[i];
-    if (!isfinite(w->u1[i]) || !isfinite(w->v1[i]))
-      return bd_error_set(err, BD_ERR_NUMERIC, FN, "non-finite state at t = %g s, h = %g s",
-                          t1, h);
+    double u1 = w->ex_qf[i] + cf[i].d * df[i], v1 = w->ex_vf[i] + cf[i].d2 * df[i];
+    w->u1[i] = u1;
+    w->v1[i] = v1;
+    w->a1[i] = df[i] + fk[i] - 2.0 * w->zeta[i] * w->omega[i] * v1 - w->omega[i] * w->omega[i] * u1;
+    bad += (u1 - u1) + (v1 - v1);
   }
+  if (bad != 0.0)
+    return bd_error_set(err, BD_ERR_NUMERIC, FN, "non-finite state at t = %g s, h = %g s", t1,
+                        h);
   return BD_OK;
 }
 
