@@ -567,12 +567,64 @@ static void test_daf_single_force(void) {
   bd_modes_free(m2);
 }
 
+/* The record's hot path (a uniform EI, an instant refined against the last
+ * one: the static sweep fused with the pass over the points) must give the
+ * exact statics too, with two forces in one section interval and one on a
+ * section; and the free-body sums it leaves behind must be clear: a record
+ * with more forces than the refinement takes (90: the events' list overflows,
+ * every sum cleared) before the same instants leaves them bit for bit as a
+ * fresh object's.  Fails if a record leaves a stale sum or the fused sweep
+ * drops an event. */
+static void test_record_paths(void) {
+  bd_bridge b = bd_bridge_simple(L20, EI20, M20, 0.02);
+  bd_modes *m = make_modes(&b, 4, BD_MODES_CLOSED_FORM);
+  bd_response *r1 = make_response(m, 100, NULL, 0), *r2 = make_response(m, 100, NULL, 0);
+  double xm[90], Fm[90], q[MAXM];
+  for (int j = 0; j < 90; j++) { /* 90 section intervals (0.2 m) */
+    xm[j] = 0.21 * (double)j + 0.05;
+    Fm[j] = 1.0e4;
+  }
+  quasi_static_q(m, 90, xm, Fm, q);
+  bd_response_record(r1, 0.0, q, 90, xm, Fm);
+  const double F[3] = {1.0e5, 2.0e5, 1.5e5};
+  double x[3] = {6.1, 6.4, 13.0}; /* 13 m is a section (0.2 m apart) */
+  size_t bad = 0;
+  double emax_m = 0.0, emax_w = 0.0;
+  for (int i = 1; i <= 3; i++) {
+    quasi_static_q(m, 3, x, F, q);
+    bd_response_record(r1, 0.1 * i, q, 3, x, F);
+    bd_response_record(r2, 0.1 * i, q, 3, x, F);
+    for (size_t s = 0; s < bd_response_sections(r1); s++) {
+      double a1 = bd_response_current_moment(r1, s), a2 = bd_response_current_moment(r2, s);
+      double w1 = bd_response_current_deflection(r1, s);
+      double w2 = bd_response_current_deflection(r2, s);
+      if (memcmp(&a1, &a2, sizeof a1) != 0 || memcmp(&w1, &w2, sizeof w1) != 0) bad++;
+      double xs = bd_response_section_x(r1, s), mx = 0.0, wx = 0.0;
+      for (int j = 0; j < 3; j++) {
+        mx += ss_moment(L20, F[j], x[j], xs);
+        wx += ss_deflection(L20, EI20, F[j], x[j], xs);
+      }
+      emax_m = fmax(emax_m, fabs(a1 - mx));
+      emax_w = fmax(emax_w, fabs(w1 - wx));
+    }
+    for (int j = 0; j < 3; j++) x[j] += 0.15;
+  }
+  bd_test_int((long)bad, 0, "after a record of 90 forces: the same as a fresh object, bit for bit");
+  double Mref = F[1] * L20 / 4.0, wref = F[1] * pow(L20, 3) / (48.0 * EI20);
+  bd_test_abs(emax_m / Mref, 0.0, 1e-9, "refined records, q = q^s: moment = exact static");
+  bd_test_abs(emax_w / wref, 0.0, 1e-9, "refined records, q = q^s: deflection = exact static");
+  bd_response_free(r1);
+  bd_response_free(r2);
+  bd_modes_free(m);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   test_grid();
   test_modal_reactions();
   test_exact_static();
   test_static_paths();
+  test_record_paths();
   test_correction_crawl();
   test_convergence_modes();
   test_daf_single_force();

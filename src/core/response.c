@@ -112,7 +112,7 @@ static bd_status alloc_state(bd_response *r) {
   size_t ns = r->ns, nm = r->nm, nsup = r->nsup;
   r->phi_buf = malloc(nm * sizeof *r->phi_buf);
   r->dq = malloc(nm * sizeof *r->dq);
-  r->acc = malloc(4 * ns * sizeof *r->acc);
+  r->acc = calloc(4 * ns, sizeof *r->acc); /* 0 between records */
   r->il_buf = malloc(ns * sizeof *r->il_buf);
   r->tr_w = malloc((2 * ns + nsup) * sizeof *r->tr_w);
   if (r->tr_w) {

@@ -40,6 +40,9 @@ typedef struct {
  * kink, or was not refined; else the sign of its rise). */
 #define BD_RESPONSE_PEAK_FORCES 64 /* more forces than this: samples only */
 #define BD_PEAK_ROUGH 2            /* state: no smooth peak can end this interval */
+/* n_ev of a record whose event sections did not fit in ev_sec (more forces than
+ * BD_RESPONSE_PEAK_FORCES): acc is then cleared whole. */
+#define BD_RESPONSE_EV_OVERFLOW ((size_t)-1)
 typedef struct {
   double t1, t2;                 /* last and previous recorded times [s] */
   size_t nf;                     /* forces at t1 */
@@ -55,7 +58,7 @@ typedef struct {
                                   * at the point, or the instant not refined) */
   size_t *cand, n_cand;          /* work (np allocation): the points whose sample at
                                   * t1 is an extreme of the last three, found while
-                                  * recording t, ascending */
+                                  * recording t (in the record's order) */
 } bd_peak;
 
 struct bd_response {
@@ -85,7 +88,11 @@ struct bd_response {
   int owns_tables;
   double *phi_buf; /* nm work */
   double *dq;      /* nm work: q - q^s */
-  double *acc;     /* 4 ns work: the free-body sums that start at each section */
+  double *acc;     /* 4 ns work: the free-body sums that start at each section; all 0
+                    * between records (a record clears the entries it wrote) */
+  size_t ev_sec[BD_RESPONSE_PEAK_FORCES + BD_MAX_SPANS + 1]; /* work: the sections whose
+                    * acc entries the record wrote (distinct), while they fit */
+  size_t n_ev;     /* their count; BD_RESPONSE_EV_OVERFLOW when they did not fit */
   double *il_buf;  /* ns work: one influence line at all sections */
   bd_track *tr_w, *tr_m, *tr_r;  /* running extremes: one allocation (tr_w) of np,
                                   * in point order */

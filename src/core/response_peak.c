@@ -91,7 +91,8 @@ void bd_response_peak_refine(bd_response *r, double t, size_t nf, const double *
   size_t ns = r->ns, np = 2 * ns + r->nsup;
   if (bd_response_peak_ok(r, t, nf)) {
     for (size_t j = 0; j < nf; j++) force_kinks(r, t, j, nf, x, f);
-    /* the candidates (found by the record, ascending) whose two intervals
+    /* the candidates (found by the record; each point's refinement touches
+     * only its own track, so their order does not matter) whose two intervals
      * had no kink: the vertex of their parabola */
     for (size_t k = 0; k < pk->n_cand; k++) {
       size_t p = pk->cand[k];

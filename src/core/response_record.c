@@ -30,9 +30,18 @@
  * ns (those evaluations were the hot spot of a crossing). */
 
 /* Event c at xe into the sums of s, the first section past it (a force's
- * by bisection, add_event; a support's is fixed: r->sup_sec). */
+ * by bisection, add_event; a support's is fixed: r->sup_sec).  The sections
+ * written are listed in r->ev_sec (once each) while they fit. */
 static void add_event_at(bd_response *r, size_t s, double xe, double c) {
   if (s >= r->ns || c == 0.0) return;
+  if (r->n_ev != BD_RESPONSE_EV_OVERFLOW) {
+    size_t k = 0;
+    while (k < r->n_ev && r->ev_sec[k] != s) k++;
+    if (k == r->n_ev) {
+      if (k < sizeof r->ev_sec / sizeof r->ev_sec[0]) r->ev_sec[r->n_ev++] = s;
+      else r->n_ev = BD_RESPONSE_EV_OVERFLOW;
+    }
+  }
   double *a = r->acc + 4 * s, x2 = xe * xe;
   a[0] += c;
   a[1] += c * xe;
@@ -44,6 +53,33 @@ static void add_event(bd_response *r, double xe, double c) {
   add_event_at(r, bd_response_first_above(r->x, r->ns, xe), xe, c);
 }
 
+/* The event sections ascending (insertion sort: a handful); clear_events:
+ * acc back to 0 for the next record, the entries written (all on overflow). */
+static void sort_events(bd_response *r) {
+  size_t *e = r->ev_sec;
+  for (size_t i = 1; i < r->n_ev && r->n_ev != BD_RESPONSE_EV_OVERFLOW; i++)
+    for (size_t k = i; k > 0 && e[k - 1] > e[k]; k--) {
+      size_t tmp = e[k];
+      e[k] = e[k - 1];
+      e[k - 1] = tmp;
+    }
+}
+static void clear_events(bd_response *r) {
+  if (r->n_ev == BD_RESPONSE_EV_OVERFLOW) {
+    memset(r->acc, 0, 4 * r->ns * sizeof *r->acc);
+  } else {
+    for (size_t k = 0; k < r->n_ev; k++) memset(r->acc + 4 * r->ev_sec[k], 0, 4 * sizeof *r->acc);
+  }
+}
+
+/* The uniform-EI static deflection but for its linear part at x, from the
+ * sums s0..s3 of the events left of x (static_sweep; m3 = 3 M(0+),
+ * k = -1/(6 EI)). */
+static inline double static_deflection(double m3, double k, double s0, double s1, double s2,
+                                       double s3, double x) {
+  return (m3 * x * x + (((s0 * x - 3.0 * s1) * x + 3.0 * s2) * x - s3)) * k;
+}
+
 /* The sweep: moments into v[ns..2ns), and for a uniform EI the deflections
  * into v[0..ns) but for their linear part w0 + theta0 x, which the record
  * adds point by point (lin: w0, theta0; w0, wl: the exact static deflections
@@ -52,39 +88,40 @@ static void static_sweep(bd_response *r, double m0, double w0, double wl, double
                          double *lin) {
   size_t ns = r->ns;
   const double *acc = r->acc, *xs = r->x;
-  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0, k = -1.0 / (6.0 * r->EI0);
+  double sm[4] = {0.0, 0.0, 0.0, 0.0}, k = -1.0 / (6.0 * r->EI0);
   if (!r->uniform_ei) {
     for (size_t s = 0; s < ns; s++) {
-      s0 += acc[4 * s];
-      s1 += acc[4 * s + 1];
-      v[ns + s] = m0 + s0 * xs[s] - s1;
+      sm[0] += acc[4 * s];
+      sm[1] += acc[4 * s + 1];
+      v[ns + s] = m0 + sm[0] * xs[s] - sm[1];
     }
     return;
   }
   double m3 = 3.0 * m0;
   for (size_t s = 0; s < ns; s++) {
     const double *a = acc + 4 * s, x = xs[s];
-    s0 += a[0];
-    s1 += a[1];
-    s2 += a[2];
-    s3 += a[3];
-    v[ns + s] = m0 + s0 * x - s1;
-    v[s] = (m3 * x * x + (((s0 * x - 3.0 * s1) * x + 3.0 * s2) * x - s3)) * k;
+    sm[0] += a[0];
+    sm[1] += a[1];
+    sm[2] += a[2];
+    sm[3] += a[3];
+    v[ns + s] = m0 + sm[0] * x - sm[1];
+    v[s] = static_deflection(m3, k, sm[0], sm[1], sm[2], sm[3], x);
   }
   lin[0] = w0;
   lin[1] = (wl - w0 - v[ns - 1]) / r->length;
 }
 
-/* The static part at every point into v (point order; for a uniform EI the
- * deflections without their linear part lin, see static_sweep) and the
- * modal static coordinates subtracted from r->dq. */
+/* The static part's events (forces, supports) into acc, the reactions into
+ * v[2ns..), for a non-uniform EI the deflections into v[0..ns) (influence
+ * lines); the end values m0, w0, wl of static_sweep into ends[3]; the modal
+ * static coordinates subtracted from r->dq. */
 static void static_part(bd_response *r, size_t n_forces, const double *x_force,
-                        const double *force, const double *phi, double *v, double *lin) {
+                        const double *force, const double *phi, double *v, double *ends) {
   size_t nm = r->nm, ns = r->ns;
   double *vr = v + 2 * ns;
   memset(vr, 0, r->nsup * sizeof *vr);
   if (!r->uniform_ei) memset(v, 0, ns * sizeof *v);
-  memset(r->acc, 0, 4 * ns * sizeof *r->acc);
+  r->n_ev = 0;
   double m0 = 0.0; /* static moment at x = 0+ (nonzero at a fixed end) */
   double w0 = 0.0, wl = 0.0; /* static deflections at both ends (free ends) */
   /* a restrained end does not deflect and only a fixed one carries a moment:
@@ -112,7 +149,9 @@ static void static_part(bd_response *r, size_t n_forces, const double *x_force,
     add_event(r, xj, -fj);
   }
   for (size_t k = 0; k < r->nsup; k++) add_event_at(r, r->sup_sec[k], r->x_sup[k], vr[k]);
-  static_sweep(r, m0, w0, wl, v, lin);
+  ends[0] = m0;
+  ends[1] = w0;
+  ends[2] = wl;
 }
 
 /* dn[p] = sum_i tab[i np + p] dq[i], i ascending, for p < np (a multiple of
@@ -162,28 +201,44 @@ static void modal_sum(const double *restrict tab, const double *restrict dq, siz
  * a valid run, which makes a candidate whose refinement tracks nothing).  Returns the new count of
  * candidates (cand[nc] is written in any case: it has room for every
  * point). */
-static inline size_t record_point(bd_track *restrict tr, bd_peak *restrict pk, size_t p,
-                                  double vp, double t, size_t nc) {
-  double u = pk->v1[p];
-  int st = pk->state[p], c;
-  pk->v0[p] = vp;
-  pk->cand[nc] = p;
+typedef struct {
+  double *v0;
+  const double *v1;
+  signed char *state;
+  size_t *cand;
+  bd_track *tr;
+} rec_view;
+
+/* The arrays record_point writes, as locals: a store through state (a char
+ * pointer may alias anything) would else make the compiler reload every
+ * pointer of the peak state at each point. */
+static rec_view view_of(bd_response *r) {
+  rec_view w = {r->pk.v0, r->pk.v1, r->pk.state, r->pk.cand, r->tr_w};
+  return w;
+}
+
+static inline size_t record_point(const rec_view *w, size_t p, double vp, double t, size_t nc) {
+  double u = w->v1[p];
+  int st = w->state[p], c;
+  bd_track *tr = w->tr + p;
+  w->v0[p] = vp;
+  w->cand[nc] = p;
   if (vp > u) {
-    pk->state[p] = 1;
+    w->state[p] = 1;
     c = st <= 0;
     if (vp > tr->max) {
       tr->max = vp;
       tr->t_max = t;
     }
   } else if (vp < u) {
-    pk->state[p] = -1;
+    w->state[p] = -1;
     c = (unsigned)st <= 1u;
     if (vp < tr->min) {
       tr->min = vp;
       tr->t_min = t;
     }
   } else {
-    pk->state[p] = 0;
+    w->state[p] = 0;
     c = st & 1;
     bd_response_track(tr, vp, t);
   }
@@ -193,6 +248,46 @@ static inline size_t record_point(bd_track *restrict tr, bd_peak *restrict pk, s
 void bd_response_record(bd_response *r, double t, const double *q, size_t n_forces,
                         const double *x_force, const double *force) {
   bd_response_record_phi(r, t, q, n_forces, x_force, force, NULL);
+}
+
+/* The hot path of the record (a uniform EI, refined, the events listed):
+ * the sweep of static_sweep fused with the pass over the points, section by
+ * section (deflection and moment), the reactions after them; the same
+ * arithmetic as static_sweep and the generic pass.  The linear part needs
+ * the sweep's deflection at the last section first: the sums there are
+ * those of every event section, added in section order (a sum that starts at
+ * +0 is never -0, so the zero entries the sweep adds change nothing); the
+ * sums advance only at the event sections.  Returns the count of
+ * candidates. */
+static size_t record_fused(bd_response *r, double t, const double *ends) {
+  size_t ns = r->ns, np = r->np, nc = 0, q = 0;
+  const double *acc = r->acc, *xs = r->x, *dn = r->pk.dnew, *v = r->pk.v0;
+  double m0 = ends[0], m3 = 3.0 * m0, k = -1.0 / (6.0 * r->EI0);
+  const size_t *ev = r->ev_sec, n_ev = r->n_ev;
+  rec_view rv = view_of(r);
+  double sm[4] = {0.0, 0.0, 0.0, 0.0};
+  for (size_t e = 0; e < n_ev; e++)
+    for (size_t i = 0; i < 4; i++) sm[i] += acc[4 * ev[e] + i];
+  double lin0 = ends[1];
+  double lin1 = (ends[2] - ends[1] - static_deflection(m3, k, sm[0], sm[1], sm[2], sm[3], xs[ns - 1])) / r->length;
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  for (size_t s = 0; s < ns; s++) {
+    if (q < n_ev && ev[q] == s) {
+      const double *a = acc + 4 * s;
+      s0 += a[0];
+      s1 += a[1];
+      s2 += a[2];
+      s3 += a[3];
+      q++;
+    }
+    double x = xs[s];
+    double w = (static_deflection(m3, k, s0, s1, s2, s3, x) + (lin0 + lin1 * x)) + dn[s];
+    double m = m0 + s0 * x - s1;
+    nc = record_point(&rv, s, w, t, nc);
+    nc = record_point(&rv, ns + s, m + dn[ns + s], t, nc);
+  }
+  for (size_t p = 2 * ns; p < np; p++) nc = record_point(&rv, p, v[p] + dn[p], t, nc);
+  return nc;
 }
 
 /* The totals of the instant go straight into the peak state's slot for t
@@ -206,17 +301,28 @@ void bd_response_record_phi(bd_response *r, double t, const double *q, size_t n_
   if (!r || !q) return;
   size_t nm = r->nm, np = r->np, ns = r->ns;
   bd_peak *pk = &r->pk;
-  double *v = pk->v0, *dn = pk->dnew, lin[2] = {0.0, 0.0};
+  double *v = pk->v0, *dn = pk->dnew, lin[2] = {0.0, 0.0}, ends[3];
   memcpy(r->dq, q, nm * sizeof *q);
-  static_part(r, n_forces, x_force, force, phi, v, lin);
+  static_part(r, n_forces, x_force, force, phi, v, ends);
+  sort_events(r);
   modal_sum(r->modal_t, r->dq, nm, r->np_pad, dn);
   int ok = bd_response_peak_ok(r, t, n_forces);
+  if (ok && r->uniform_ei && r->n_ev != BD_RESPONSE_EV_OVERFLOW) {
+    pk->n_cand = record_fused(r, t, ends);
+    clear_events(r);
+    bd_response_peak_refine(r, t, n_forces, x_force, force);
+    r->n_recorded++;
+    return;
+  }
+  static_sweep(r, ends[0], ends[1], ends[2], v, lin);
+  clear_events(r);
   size_t p0 = 0, nc = 0;
+  rec_view rv = view_of(r);
   if (r->uniform_ei) { /* the deflections with their linear part (static_sweep) */
     for (size_t s = 0; s < ns; s++) {
       double vp = (v[s] + (lin[0] + lin[1] * r->x[s])) + dn[s];
       if (ok) {
-        nc = record_point(&r->tr_w[s], pk, s, vp, t, nc);
+        nc = record_point(&rv, s, vp, t, nc);
       } else {
         v[s] = vp;
         bd_response_track(&r->tr_w[s], vp, t);
@@ -225,7 +331,7 @@ void bd_response_record_phi(bd_response *r, double t, const double *q, size_t n_
     p0 = ns;
   }
   if (ok) {
-    for (size_t p = p0; p < np; p++) nc = record_point(&r->tr_w[p], pk, p, v[p] + dn[p], t, nc);
+    for (size_t p = p0; p < np; p++) nc = record_point(&rv, p, v[p] + dn[p], t, nc);
   } else {
     for (size_t p = p0; p < np; p++) {
       v[p] += dn[p];
