@@ -55,6 +55,9 @@ struct bd_road {
   double dx;               /* [m] */
   size_t n;                /* table size */
   double *r;               /* [m] tabulated smooth part */
+  double *slope;           /* [-] its slope per cell, (r[j+1] - r[j]) / dx (n - 1):
+                              tabulated once, as the solvers ask for it at every
+                              axle and step (a division each) */
   size_t n_features;
   bd_road_feature *features; /* copies */
 };
@@ -444,6 +447,20 @@ static bd_status alloc_road(const bd_road_params *p, bd_road **out, bd_error *er
   return BD_OK;
 }
 
+static double cell_slope_of(const double *r, size_t j, double dx) {
+  return (r[j + 1] - r[j]) / dx;
+}
+
+static bd_status tabulate_slope(bd_road *road, bd_error *err) {
+  road->slope = malloc(road->n * sizeof *road->slope);
+  if (!road->slope)
+    return bd_error_set(err, BD_ERR_NOMEM, "bd_road_build", "cannot allocate a %zu-point table",
+                        road->n);
+  for (size_t j = 0; j + 1 < road->n; j++) road->slope[j] = cell_slope_of(road->r, j, road->dx);
+  road->slope[road->n - 1] = 0.0; /* no cell starts at the last point */
+  return BD_OK;
+}
+
 bd_status bd_road_build(const bd_road_params *p, size_t profile_index, bd_road **out,
                         bd_error *err) {
   if (!p || !out)
@@ -457,6 +474,7 @@ bd_status bd_road_build(const bd_road_params *p, size_t profile_index, bd_road *
   if (gd > 0.0) s = add_random(road, p, gd, profile_index, err);
   if (s == BD_OK && p->n_measured > 0) add_measured(road, p);
   if (s == BD_OK) s = apply_filter(road, p->tyre_patch, err);
+  if (s == BD_OK) s = tabulate_slope(road, err);
   if (s) {
     bd_road_free(road);
     return s;
@@ -467,6 +485,7 @@ bd_status bd_road_build(const bd_road_params *p, size_t profile_index, bd_road *
 
 void bd_road_free(bd_road *road) {
   if (!road) return;
+  free(road->slope);
   free(road->r);
   free(road->features);
   free(road);
@@ -499,9 +518,7 @@ static int locate(const bd_road *road, double x, size_t *j, double *t) {
 static double cell_elevation(const bd_road *road, size_t j, double t) {
   return road->r[j] + t * (road->r[j + 1] - road->r[j]);
 }
-static double cell_slope(const bd_road *road, size_t j) {
-  return (road->r[j + 1] - road->r[j]) / road->dx;
-}
+static double cell_slope(const bd_road *road, size_t j) { return road->slope[j]; }
 
 double bd_road_elevation(const bd_road *road, double x) {
   size_t j;

@@ -106,6 +106,12 @@ static void blocks_build(ws_t *w) {
     w->bk_pos[i] = cnt[k + 1]++;
     w->bk_idx[w->bk_off[k] + w->bk_pos[i]] = i;
   }
+  for (size_t k = 0; k < nb; k++) {
+    const size_t *idx = w->bk_idx + w->bk_off[k];
+    size_t n = w->bk_off[k + 1] - w->bk_off[k], q = 0;
+    while (q < n && idx[q] == idx[0] + q) q++;
+    w->bk_contig[k] = q == n;
+  }
   w->bk_n = nb;
 }
 
@@ -144,6 +150,11 @@ static void vehicle_solve(ws_t *w, const double *b, double *y) {
     if (w->bk_n == w->nveh && w->veh[k].detached) continue; /* held (vbi_multirate.c) */
     size_t n = w->bk_off[k + 1] - w->bk_off[k];
     const size_t *idx = w->bk_idx + w->bk_off[k];
+    if (w->bk_contig[k] && n > 0) { /* its rows in one run: no gather, no scatter */
+      memset(y + idx[0], 0, n * sizeof *y);
+      bd_vbi_cols_dot_add(w->bk_inv + w->bk_ioff[k], n, b + idx[0], n, n, y + idx[0]);
+      continue;
+    }
     for (size_t q = 0; q < n; q++) {
       g[q] = b[idx[q]];
       s[q] = 0.0;
@@ -468,9 +479,11 @@ bd_status bd_vbi_exact_solve(ws_t *w, double t1, double h, bd_error *err) {
   if (act) {
     st = modal_update(w, cf, m, t1, h, err);
     if (st) return st;
-  } else {
-    for (size_t i = 0; i < nm; i++) w->u1[i] = w->v1[i] = w->a1[i] = 0.0;
   }
+  /* off the bridge the modal parts of u1, v1, a1 stay zero as allocated (and
+   * those of u, v, a as the initial state sets them): nothing writes them
+   * before the bridge joins, and it never leaves the system again, so they
+   * are not cleared every approach step */
   for (size_t k = 0; k < w->nveh; k++) {
     size_t g0 = w->veh[k].dof0, n = vehicle_dof_end(w, k) - g0;
     if (w->veh[k].detached) { /* on its own clock (vbi_multirate.c): held */

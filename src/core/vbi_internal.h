@@ -163,6 +163,7 @@ typedef struct {
   size_t bk_off[BD_VBI_MAX_VEHICLES + 1];  /* block k: bk_idx[bk_off[k] .. bk_off[k+1]) */
   size_t bk_ioff[BD_VBI_MAX_VEHICLES + 1]; /* its inverse at bk_inv + bk_ioff[k] */
   size_t *bk_idx;                  /* nloc local indices grouped by block */
+  unsigned char bk_contig[BD_VBI_MAX_VEHICLES + 1]; /* block k's indices one ascending run */
   size_t *bk_of;                   /* nloc: block of a local index */
   size_t *bk_pos;                  /* nloc: its position within the block */
   size_t *bk_piv;                  /* nloc pivots of one block */
@@ -387,10 +388,23 @@ int bd_vbi_vehicle_rolls(const bd_vbi_bridge *br, const bd_vbi_vehicle *in);
 /* The roll model's wheel of contact C at lateral position ylat [m] from the
  * vehicle centre line: one wheel line at in->y + ylat. */
 void bd_vbi_wheel_line(const bd_vbi_vehicle *in, double ylat, contact_t *C);
-/* Event e (contacts first, then sliders; vbi_step.c): its event function at
- * the step start g0 and the trial end g1, and whether it is locked in this
- * step (switched already, or a constant force). */
-void bd_vbi_event_g(const ws_t *w, size_t e, double *g0, double *g1, int *locked);
+/* Event e (contacts first, then sliders): its event function at the step
+ * start g0 and the trial end g1, and whether it is locked in this step
+ * (switched already, or a constant force).  Inline: the step's event loop
+ * asks every live event after every trial. */
+static inline void bd_vbi_event_g(const ws_t *w, size_t e, double *g0, double *g1,
+                                  int *locked) {
+  if (e < w->ncont) {
+    *g0 = w->con[e].g0;
+    *g1 = w->con[e].g1;
+    *locked = w->con[e].locked || w->con[e].dof == NONE;
+  } else {
+    const friction_t *F = &w->fr[e - w->ncont];
+    *g0 = F->g0;
+    *g1 = F->g1;
+    *locked = F->locked;
+  }
+}
 /* The roll model's twin of event e (the other wheel of its axle, vbi_deck.c)
  * that switches with it, or NONE: at_start, e switches at the step start of
  * the trial of step h [s] (event tolerance tol [s]); else at its end. */

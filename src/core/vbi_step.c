@@ -34,15 +34,6 @@ static double B_dot(const ws_t *w, size_t c, const double *x) {
   return s;
 }
 
-static double D_dot(const ws_t *w, size_t c, double vc, const double *x) {
-  double s = 0.0;
-  if (w->active && !w->phz[c]) {
-    const double *dph = w->dphi + c * w->nm;
-    for (size_t i = 0; i < w->nm; i++) s -= vc * dph[i] * x[i];
-  }
-  return s;
-}
-
 static double road_s(const ws_t *w, double x) { return bd_road_slope(w->road, x); }
 
 /* Global index -> local row (bridge rows dropped while inactive). */
@@ -152,17 +143,17 @@ void bd_vbi_assemble_rhs(ws_t *w, double t1, double h) {
     for (size_t i = 0; i < w->nm; i++)
       rhs_add(w, i, k.a0 * w->u[i] + k.a2 * w->v[i] + k.a3 * w->a[i] +
                         2.0 * w->zeta[i] * w->omega[i] * y[i]);
+  size_t off = w->active ? 0 : w->nm; /* local row of global DOF g: g - off (loc) */
   for (size_t q = 0; q < w->nveh; q++) { /* C is block diagonal by vehicle */
     if (w->veh[q].detached) continue; /* on its own clock: held */
     size_t j0 = w->veh[q].dof0, j1 = vehicle_dof_end(w, q);
-    for (size_t gi = j0; gi < j1; gi++) y[gi] = k.a1 * w->u[gi] + w->v[gi];
+    double *mv = w->tmp2 + (j0 - w->nm); /* M (a0 u + a2 v + a3 a) + C y, this vehicle */
     for (size_t gi = j0; gi < j1; gi++) {
-      size_t i = gi - w->nm;
-      w->tmp2[i] = w->Mv[i] * (k.a0 * w->u[gi] + k.a2 * w->v[gi] + k.a3 * w->a[gi]);
+      y[gi] = k.a1 * w->u[gi] + w->v[gi];
+      mv[gi - j0] = w->Mv[gi - w->nm] * (k.a0 * w->u[gi] + k.a2 * w->v[gi] + k.a3 * w->a[gi]);
     }
-    bd_vbi_cols_dot_add(w->Cvt + (j0 - w->nm) * (w->nv + 1), w->nv, y + j0, j1 - j0, j1 - j0,
-                        w->tmp2 + (j0 - w->nm));
-    for (size_t gi = j0; gi < j1; gi++) rhs_add(w, gi, w->tmp2[gi - w->nm]);
+    bd_vbi_cols_dot_add(w->Cvt + (j0 - w->nm) * (w->nv + 1), w->nv, y + j0, j1 - j0, j1 - j0, mv);
+    for (size_t gi = j0; gi < j1; gi++) w->bd[gi - off] += mv[gi - j0];
   }
   for (size_t l = 0; l < w->n_live; l++) { /* not the detached vehicles: held */
     size_t c = w->live[l];
@@ -194,6 +185,7 @@ void bd_vbi_assemble_rhs(ws_t *w, double t1, double h) {
   }
   for (size_t v = 0; v < w->nveh; v++) {
     const vrun_t *R = &w->veh[v];
+    if (isnan(R->t_brake1)) continue; /* not braking (bd_vbi_braking_force 0) */
     double Fb = bd_vbi_braking_force(w, R, t1);
     if (Fb == 0.0) continue;
     for (size_t b = 0; b < R->in->vehicle.n_bodies; b++)
@@ -265,6 +257,24 @@ int bd_vbi_newmark_rates(ws_t *w, double h, size_t i0, size_t i1) {
   return 0;
 }
 
+/* B_dot(u1), B_dot(v1) and D_dot(u1) of contact c in one pass over its
+ * modal rows (each sum in its own order: the same values). */
+static void trial_dots(const ws_t *w, size_t c, double vc, double *bu, double *bv, double *du) {
+  const contact_t *C = &w->con[c];
+  double su = w->u1[C->dof], sv = w->v1[C->dof], sd = 0.0;
+  if (w->active && !w->phz[c]) {
+    const double *ph = w->phi + c * w->nm, *dph = w->dphi + c * w->nm;
+    for (size_t i = 0; i < w->nm; i++) {
+      su -= ph[i] * w->u1[i];
+      sv -= ph[i] * w->v1[i];
+      sd -= vc * dph[i] * w->u1[i];
+    }
+  }
+  *bu = su;
+  *bv = sv;
+  *du = sd;
+}
+
 /* Trial forces and event functions. */
 static void trial_forces(ws_t *w) {
   for (size_t l = 0; l < w->n_live; l++) { /* a detached vehicle's are held */
@@ -276,7 +286,11 @@ static void trial_forces(ws_t *w) {
       continue;
     }
     double vc = contact_speed(w, C);
-    double D = B_dot(w, c, w->u1) + C->r1;
+    int elastic = C->contact && !C->rigid;
+    double bu, bv = 0.0, du = 0.0;
+    if (elastic) trial_dots(w, c, vc, &bu, &bv, &du);
+    else bu = B_dot(w, c, w->u1);
+    double D = bu + C->r1;
     C->D1 = D;
     if (!C->contact) {
       C->F1 = 0.0;
@@ -286,7 +300,7 @@ static void trial_forces(ws_t *w) {
     if (C->rigid) {
       C->F1 = C->P; /* + multiplier, below */
     } else {
-      double Dd = B_dot(w, c, w->v1) + D_dot(w, c, vc, w->u1) + vc * C->s1;
+      double Dd = bv + du + vc * C->s1;
       C->F1 = C->P + C->kt * D + C->ct * Dd;
     }
   }
@@ -396,19 +410,6 @@ static void lock_rates_friction(ws_t *w, const friction_t *F) {
 static size_t n_live_events(const ws_t *w) { return w->n_live + w->n_live_fr; }
 static size_t live_event(const ws_t *w, size_t l) {
   return l < w->n_live ? w->live[l] : w->ncont + w->live_fr[l - w->n_live];
-}
-
-void bd_vbi_event_g(const ws_t *w, size_t e, double *g0, double *g1, int *locked) {
-  if (e < w->ncont) {
-    *g0 = w->con[e].g0;
-    *g1 = w->con[e].g1;
-    *locked = w->con[e].locked || w->con[e].dof == NONE;
-  } else {
-    const friction_t *F = &w->fr[e - w->ncont];
-    *g0 = F->g0;
-    *g1 = F->g1;
-    *locked = F->locked;
-  }
 }
 
 /* Switch the state of event e (contacts first, then frictions) at the
