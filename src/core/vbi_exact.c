@@ -220,32 +220,54 @@ static bd_status factor_vehicle(ws_t *w, double t1, double h, bd_error *err) {
   return BD_OK;
 }
 
+/* One pass of modal_force: f[i] = f0 + F0 p0[i] + F1 p1[i] in that order,
+ * f0 = 0.0 on the first pass (as added into a zeroed array: 0.0 + -0.0 is
+ * +0.0), else f[i]; only the F0 term when p1 is NULL.  Two modes per
+ * iteration on pointers that do not alias: the compiler packs each pair
+ * into one SIMD register, whose lanes do the scalar operations. */
+static inline void force_pass(double *restrict f, size_t nm, int first, double F0,
+                              const double *restrict p0, double F1,
+                              const double *restrict p1) {
+  size_t i = 0;
+  if (first && p1) {
+    for (; i + 2 <= nm; i += 2) {
+      f[i] = 0.0 + F0 * p0[i] + F1 * p1[i];
+      f[i + 1] = 0.0 + F0 * p0[i + 1] + F1 * p1[i + 1];
+    }
+    if (i < nm) f[i] = 0.0 + F0 * p0[i] + F1 * p1[i];
+  } else if (first) {
+    for (; i + 2 <= nm; i += 2) {
+      f[i] = 0.0 + F0 * p0[i];
+      f[i + 1] = 0.0 + F0 * p0[i + 1];
+    }
+    if (i < nm) f[i] = 0.0 + F0 * p0[i];
+  } else if (p1) {
+    for (; i + 2 <= nm; i += 2) {
+      f[i] = f[i] + F0 * p0[i] + F1 * p1[i];
+      f[i + 1] = f[i + 1] + F0 * p0[i + 1] + F1 * p1[i + 1];
+    }
+    if (i < nm) f[i] = f[i] + F0 * p0[i] + F1 * p1[i];
+  } else {
+    for (; i + 2 <= nm; i += 2) {
+      f[i] += F0 * p0[i];
+      f[i + 1] += F0 * p0[i + 1];
+    }
+    if (i < nm) f[i] += F0 * p0[i];
+  }
+}
+
 /* The modal force f[i] = sum_j F_j p_j[i] of n contact forces F_j with
- * modal values p_j[nm], each sum from 0.0 in ascending j (as added into a
- * zeroed array: 0.0 + -0.0 is +0.0); two forces per pass over the modes. */
+ * modal values p_j[nm], each sum from 0.0 in ascending j; two forces per
+ * pass over the modes. */
 static void modal_force(double *f, size_t nm, const double *F, const double *const *p,
                         size_t n) {
   if (n == 0) {
     memset(f, 0, nm * sizeof *f);
     return;
   }
-  size_t j = 1;
-  double F0 = F[0];
-  const double *p0 = p[0];
-  if (n == 1) {
-    for (size_t i = 0; i < nm; i++) f[i] = 0.0 + F0 * p0[i];
-    return;
-  }
-  double F1 = F[1];
-  const double *p1 = p[1];
-  for (size_t i = 0; i < nm; i++) f[i] = 0.0 + F0 * p0[i] + F1 * p1[i];
-  for (j = 2; j + 2 <= n; j += 2) {
-    F0 = F[j], F1 = F[j + 1], p0 = p[j], p1 = p[j + 1];
-    for (size_t i = 0; i < nm; i++) f[i] = f[i] + F0 * p0[i] + F1 * p1[i];
-  }
-  if (j == n) return;
-  F0 = F[j], p0 = p[j];
-  for (size_t i = 0; i < nm; i++) f[i] += F0 * p0[i];
+  size_t j = 0;
+  for (; j + 2 <= n; j += 2) force_pass(f, nm, j == 0, F[j], p[j], F[j + 1], p[j + 1]);
+  if (j < n) force_pass(f, nm, j == 0, F[j], p[j], 0.0, NULL);
 }
 
 /* Free response of the modes over the step: start state and start force
@@ -272,9 +294,14 @@ static void free_response(ws_t *w, const bd_sdof_coef *cf) {
   }
 }
 
-/* Entry W_ab of A_vF from G_ab and K_ab (rigid tyre: its constraint row). */
-static inline double coupling(const contact_t *C, double g, double k) {
-  return C->rigid ? -g : -(C->kt * g + C->ct * k);
+/* Entry W_ab of A_vF from G_ab and K_ab (rigid tyre: its constraint row);
+ * the tyre's values as locals (a store to W could alias them). */
+typedef struct {
+  int rigid;
+  double kt, ct;
+} tyre_t;
+static inline double coupling(tyre_t T, double g, double k) {
+  return T.rigid ? -g : -(T.kt * g + T.ct * k);
 }
 
 /* Row a of the couplings: W_ab = coupling(G_ab, K_ab) with G_ab = x.rows_b
@@ -284,6 +311,7 @@ static inline double coupling(const contact_t *C, double g, double k) {
 static void coupling_row(const contact_t *C, const double *x, const double *y,
                          const double *rows, const size_t *list, size_t m, size_t n,
                          double *Wa) {
+  tyre_t T = {C->rigid, C->kt, C->ct};
   size_t b = 0;
   for (; b + 2 <= m; b += 2) {
     const double *p0 = rows + list[b] * n, *p1 = rows + list[b + 1] * n;
@@ -294,8 +322,8 @@ static void coupling_row(const contact_t *C, const double *x, const double *y,
       g1 += x[i] * p1[i];
       k1 += y[i] * p1[i];
     }
-    Wa[b] = coupling(C, g0, k0);
-    Wa[b + 1] = coupling(C, g1, k1);
+    Wa[b] = coupling(T, g0, k0);
+    Wa[b + 1] = coupling(T, g1, k1);
   }
   if (b < m) {
     const double *pb = rows + list[b] * n;
@@ -304,7 +332,7 @@ static void coupling_row(const contact_t *C, const double *x, const double *y,
       g += x[i] * pb[i];
       k += y[i] * pb[i];
     }
-    Wa[b] = coupling(C, g, k);
+    Wa[b] = coupling(T, g, k);
   }
 }
 
@@ -353,26 +381,43 @@ static size_t couple(ws_t *w, const bd_sdof_coef *cf, double h) {
 
 /* z[i] -= Z_e[i] s_e for e = 0..q-1 in ascending order, at the rows
  * i = idx[0..n) (idx NULL: rows 0..n-1).  Two columns per pass over the
- * rows: ((z - Z_0 s_0) - Z_1 s_1) are the two subtractions in order. */
-static void sub_columns(double *z, const size_t *idx, size_t n, const double *const *Z,
-                        const double *s, size_t q) {
+ * rows: ((z - Z_0 s_0) - Z_1 s_1) are the two subtractions in order; over
+ * rows 0..n-1 two rows per iteration on pointers that do not alias: the
+ * compiler packs each pair of rows into one SIMD register, whose lanes do
+ * the scalar operations. */
+static void sub_columns(double *restrict z, const size_t *idx, size_t n,
+                        const double *const *Z, const double *s, size_t q) {
   size_t e = 0;
   for (; e + 2 <= q; e += 2) {
-    const double *Z0 = Z[e], *Z1 = Z[e + 1];
+    const double *restrict Z0 = Z[e], *restrict Z1 = Z[e + 1];
     double s0 = s[e], s1 = s[e + 1];
-    if (!idx)
-      for (size_t i = 0; i < n; i++) z[i] = z[i] - Z0[i] * s0 - Z1[i] * s1;
-    else
+    size_t i = 0;
+    if (!idx) {
+      for (; i + 2 <= n; i += 2) {
+        z[i] = z[i] - Z0[i] * s0 - Z1[i] * s1;
+        z[i + 1] = z[i + 1] - Z0[i + 1] * s0 - Z1[i + 1] * s1;
+      }
+      if (i < n) z[i] = z[i] - Z0[i] * s0 - Z1[i] * s1;
+    } else {
       for (size_t p = 0; p < n; p++) {
-        size_t i = idx[p];
+        i = idx[p];
         z[i] = z[i] - Z0[i] * s0 - Z1[i] * s1;
       }
+    }
   }
   if (e == q) return;
-  if (!idx)
-    for (size_t i = 0; i < n; i++) z[i] -= Z[e][i] * s[e];
-  else
-    for (size_t p = 0; p < n; p++) z[idx[p]] -= Z[e][idx[p]] * s[e];
+  const double *restrict Ze = Z[e];
+  double se = s[e];
+  if (idx) {
+    for (size_t p = 0; p < n; p++) z[idx[p]] -= Ze[idx[p]] * se;
+    return;
+  }
+  size_t i = 0;
+  for (; i + 2 <= n; i += 2) {
+    z[i] -= Ze[i] * se;
+    z[i + 1] -= Ze[i + 1] * se;
+  }
+  if (i < n) z[i] -= Ze[i] * se;
 }
 
 /* Contact forces from the m x m Schur system, then the vehicle unknowns. */
