@@ -387,6 +387,35 @@ static void test_extremes_batch(void) {
   }
 }
 
+/* bd_influence_eval_all_from walks to the element from a hint: the values
+ * must be bd_influence_eval_all's bit for bit, whatever the hint (0, the
+ * last position's, past the mesh), at nodes, between them, at both ends and
+ * off the bridge; the hint it leaves is the one a moving load reuses.
+ * Fails if the walk stops in a wrong element (down from a hint past the
+ * mesh, up from 0). */
+static void test_eval_from(void) {
+  const double spans[2] = {12.0, 16.0};
+  bd_bridge b = bd_bridge_continuous(2, spans, 3e10, 1e4, 0.0);
+  const double sup[3] = {0.0, 1.0, 2.0};
+  bd_influence *R = make(&b, BD_RESP_REACTION, sup, 3, 8);
+  if (!R) return;
+  size_t bad = 0, moving = 0, far = (size_t)-1;
+  for (int i = -3; i <= 283; i++) {
+    double a = 0.1 * (double)i, ref[3], out[3];
+    if (i == 120) a = 12.0; /* the pier node exactly */
+    bd_influence_eval_all(R, a, ref);
+    size_t starts[3] = {0, moving, far};
+    for (int k = 0; k < 3; k++) {
+      size_t h = starts[k];
+      bd_influence_eval_all_from(R, a, out, &h);
+      if (memcmp(ref, out, sizeof ref) != 0) bad++;
+      if (k == 1) moving = h;
+    }
+  }
+  bd_test_int((long)bad, 0, "eval_all_from = eval_all bit for bit (287 positions x 3 hints)");
+  bd_influence_free(R);
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   test_simple_span();
@@ -396,6 +425,7 @@ int main(void) {
   test_extremes_simple();
   test_extremes_two_spans();
   test_extremes_batch();
+  test_eval_from();
   test_errors();
   return bd_test_summary();
 }

@@ -55,6 +55,10 @@ double bd_influence_eval(const bd_influence *il, size_t s, double a);
 /* R(x_s; a) for every section s into out[bd_influence_count(il)] (the same
  * values as bd_influence_eval, one element search for all); no allocation. */
 void bd_influence_eval_all(const bd_influence *il, double a, double *out);
+/* The same values; *hint (any value on entry) is the mesh element where the
+ * search starts and gets the element of a: a position that moved little
+ * since the last call is found in a few comparisons.  No allocation. */
+void bd_influence_eval_all_from(const bd_influence *il, double a, double *out, size_t *hint);
 
 /* A vehicle as point forces: force[j] [N] downward at offset[j] [m] behind the
  * front axle (offset[0] usually 0, offsets >= 0). */

@@ -82,6 +82,15 @@ size_t bd_fe_find_element(const double *x, size_t n_nodes, double a) {
   return (size_t)(base - x);
 }
 
+size_t bd_fe_find_element_from(const double *x, size_t n_nodes, double a, size_t hint) {
+  if (n_nodes < 2 || !(a >= x[0])) return 0; /* below x[0] (or NaN): as the bisection */
+  if (a >= x[n_nodes - 1]) return n_nodes - 2;
+  size_t e = hint < n_nodes - 2 ? hint : n_nodes - 2;
+  while (x[e] > a) e--;        /* stops at 0: x[0] <= a */
+  while (x[e + 1] <= a) e++;   /* stops below n_nodes - 1: a < x[n_nodes - 1] */
+  return e;
+}
+
 size_t bd_fe_mesh_nearest_node(const bd_fe_mesh *mesh, double x) {
   size_t e = bd_fe_find_element(mesh->x, mesh->n_nodes, x);
   if (e + 1 < mesh->n_nodes && fabs(mesh->x[e + 1] - x) < fabs(x - mesh->x[e]))

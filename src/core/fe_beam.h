@@ -40,6 +40,9 @@ size_t bd_fe_mesh_nearest_node(const bd_fe_mesh *mesh, double x);
 /* Element e with x[e] <= a < x[e+1] (binary search; a at the last node or
  * beyond gives the last element, a below x[0] the first). */
 size_t bd_fe_find_element(const double *x, size_t n_nodes, double a);
+/* The same element, walked to from the element `hint` (any value): a few
+ * comparisons for a load that moved little since the hint was found. */
+size_t bd_fe_find_element_from(const double *x, size_t n_nodes, double a, size_t hint);
 
 /* Element stiffness and consistent mass, row-major 4x4. */
 void bd_fe_beam_stiffness(double EI, double h, double k[16]);

@@ -303,19 +303,33 @@ double bd_influence_eval(const bd_influence *il, size_t s, double a) {
   return eval_in(il, s, e, h, N, a);
 }
 
-/* One position, every section: the element and its shape functions are
- * found once (the record of a time step asks every support's reaction line
- * at each axle), the same arithmetic as bd_influence_eval per section. */
+/* One position, every section, in element e: its shape functions once for
+ * all sections, the same arithmetic as bd_influence_eval per section. */
+static void eval_all_in(const bd_influence *il, size_t e, double a, double *out) {
+  double h = il->x[e + 1] - il->x[e], N[4];
+  bd_fe_hermite((a - il->x[e]) / h, h, N, NULL, NULL, NULL);
+  for (size_t s = 0; s < il->n_sec; s++) out[s] = eval_in(il, s, e, h, N, a);
+}
+
+/* The record of a time step asks every support's reaction line at each
+ * axle: one element search for all of them. */
 void bd_influence_eval_all(const bd_influence *il, double a, double *out) {
   if (!il || !out) return;
   if (!(a >= 0.0 && a <= il->L)) {
     for (size_t s = 0; s < il->n_sec; s++) out[s] = 0.0;
     return;
   }
-  size_t e = bd_fe_find_element(il->x, il->n_nodes, a);
-  double h = il->x[e + 1] - il->x[e], N[4];
-  bd_fe_hermite((a - il->x[e]) / h, h, N, NULL, NULL, NULL);
-  for (size_t s = 0; s < il->n_sec; s++) out[s] = eval_in(il, s, e, h, N, a);
+  eval_all_in(il, bd_fe_find_element(il->x, il->n_nodes, a), a, out);
+}
+
+void bd_influence_eval_all_from(const bd_influence *il, double a, double *out, size_t *hint) {
+  if (!il || !out || !hint) return;
+  if (!(a >= 0.0 && a <= il->L)) {
+    for (size_t s = 0; s < il->n_sec; s++) out[s] = 0.0;
+    return;
+  }
+  *hint = bd_fe_find_element_from(il->x, il->n_nodes, a, *hint);
+  eval_all_in(il, *hint, a, out);
 }
 
 /* Static response of the vehicle with its front axle at p. */

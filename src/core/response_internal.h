@@ -93,6 +93,10 @@ struct bd_response {
   size_t ev_sec[BD_RESPONSE_PEAK_FORCES + BD_MAX_SPANS + 1]; /* work: the sections whose
                     * acc entries the record wrote (distinct), while they fit */
   size_t n_ev;     /* their count; BD_RESPONSE_EV_OVERFLOW when they did not fit */
+  /* work: per force j < BD_RESPONSE_PEAK_FORCES, where its last searches
+   * ended (the first section past it, its element of the reaction lines'
+   * mesh): the next record's searches start there (any value is valid) */
+  size_t hint_sec[BD_RESPONSE_PEAK_FORCES], hint_el[BD_RESPONSE_PEAK_FORCES];
   double *il_buf;  /* ns work: one influence line at all sections */
   bd_track *tr_w, *tr_m, *tr_r;  /* running extremes: one allocation (tr_w) of np,
                                   * in point order */
@@ -120,6 +124,17 @@ static inline size_t bd_response_first_above(const double *x, size_t n, double x
     len -= half;
   }
   return (size_t)(base - x) + (*base <= xe);
+}
+
+/* The same index, walked to from `hint` (any value): a few comparisons for a
+ * position that moved little since the hint was found (a NaN: bisection). */
+static inline size_t bd_response_first_above_from(const double *x, size_t n, double xe,
+                                                   size_t hint) {
+  if (!(xe == xe)) return bd_response_first_above(x, n, xe);
+  size_t s = hint < n ? hint : n;
+  while (s > 0 && x[s - 1] > xe) s--;
+  while (s < n && x[s] <= xe) s++;
+  return s;
 }
 
 /* v into the running extremes of tr at time t [s]. */

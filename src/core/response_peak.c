@@ -48,12 +48,16 @@ static void track_between(bd_response *r, size_t p, double value_static, double 
 /* Force j moved from x0 to x1 in (t1, t]: the kinks it made. */
 static void force_kinks(bd_response *r, double t, size_t j, size_t nf, const double *x,
                         const double *f) {
-  double x0 = r->pk.x1[j], x1 = x[j], lo = fmin(x0, x1), hi = fmax(x0, x1);
+  /* lo, hi only compared (fmin and fmax are calls; NaN returns below) */
+  double x0 = r->pk.x1[j], x1 = x[j], lo = x0 < x1 ? x0 : x1, hi = x0 < x1 ? x1 : x0;
   size_t ns = r->ns, NONE_J = (size_t)-1;
   /* not moved, or wholly before or past the bridge: no section, support or
    * end passed */
   if (!(hi > lo) || hi < 0.0 || lo > r->length) return;
-  for (size_t s = bd_response_first_above(r->x, ns, lo); s < ns && r->x[s] < hi; s++) {
+  /* the search from where force j's last one ended (j < BD_RESPONSE_PEAK_FORCES
+   * whenever the instant is refined) */
+  size_t s0 = bd_response_first_above_from(r->x, ns, lo, r->hint_sec[j]);
+  for (size_t s = s0; s < ns && r->x[s] < hi; s++) {
     double th = (r->x[s] - x0) / (x1 - x0);
     track_between(r, s, static_between(r, r->il_w, s, th, nf, x, f, NONE_J, 0.0), th, t);
     track_between(r, ns + s, static_between(r, r->il_m, s, th, nf, x, f, NONE_J, 0.0), th, t);

@@ -49,8 +49,18 @@ static void add_event_at(bd_response *r, size_t s, double xe, double c) {
   a[3] += c * x2 * xe;
 }
 
-static void add_event(bd_response *r, double xe, double c) {
-  add_event_at(r, bd_response_first_above(r->x, r->ns, xe), xe, c);
+/* Force j's event (c = -F at xe): its section searched from where force j's
+ * last search ended (j < BD_RESPONSE_PEAK_FORCES: the forces move little
+ * between records). */
+static void add_force_event(bd_response *r, size_t j, double xe, double c) {
+  size_t s;
+  if (j < BD_RESPONSE_PEAK_FORCES) {
+    s = bd_response_first_above_from(r->x, r->ns, xe, r->hint_sec[j]);
+    r->hint_sec[j] = s;
+  } else {
+    s = bd_response_first_above(r->x, r->ns, xe);
+  }
+  add_event_at(r, s, xe, c);
 }
 
 /* The event sections ascending (insertion sort: a handful); clear_events:
@@ -143,10 +153,11 @@ static void static_part(bd_response *r, size_t n_forces, const double *x_force,
       for (size_t s = 0; s < ns; s++) v[s] += fj * r->il_buf[s];
     }
     double ril[BD_MAX_SPANS + 1];
-    bd_influence_eval_all(r->il_r, xj, ril);
+    if (j < BD_RESPONSE_PEAK_FORCES) bd_influence_eval_all_from(r->il_r, xj, ril, &r->hint_el[j]);
+    else bd_influence_eval_all(r->il_r, xj, ril);
     for (size_t k = 0; k < r->n_rs; k++) vr[r->rs_idx[k]] += fj * ril[k];
     if (fixed0) m0 += fj * bd_influence_eval(r->il_m, 0, xj);
-    add_event(r, xj, -fj);
+    add_force_event(r, j, xj, -fj);
   }
   for (size_t k = 0; k < r->nsup; k++) add_event_at(r, r->sup_sec[k], r->x_sup[k], vr[k]);
   ends[0] = m0;
