@@ -117,6 +117,11 @@ extern "C" {
 
 #define BD_VBI_MAX_VEHICLES 4
 #define BD_VBI_MAX_EVENTS 64
+/* A crossing stops with BD_ERR_NUMERIC after more contact losses than this
+ * per wheel (contact): wheels that leave the road at almost every step (a
+ * rigid tyre following every kink of a rough profile) give no meaningful
+ * result and can run for minutes; a real crossing has a handful. */
+#define BD_VBI_MAX_LOSSES_PER_CONTACT 1000
 
 /* One vehicle of a crossing. */
 typedef struct {

@@ -508,6 +508,24 @@ static void result_finish(const ws_t *w, double t, bd_vbi_result *out) {
   }
 }
 
+/* The wheels leave the road at almost every step: stop (see
+ * BD_VBI_MAX_LOSSES_PER_CONTACT), naming the first wheel and what to change. */
+static bd_status chatter_error(const ws_t *w, const bd_vbi_result *out, double t,
+                               bd_error *err) {
+  const bd_vbi_event *e = &out->contact_loss[0];
+  int rigid = 0;
+  for (size_t c = 0; c < w->ncont; c++) rigid |= w->con[c].rigid;
+  return bd_error_set(err, BD_ERR_NUMERIC, "$.vehicle",
+                      "%zu contact losses of %zu wheel(s) by t = %.4g s (the first at x = %.4g "
+                      "m, vehicle %zu axle %zu): the wheels leave the road at almost every step, which "
+                      "gives no meaningful DAF; %s",
+                      out->n_contact_loss, w->ncont, t, e->x, e->vehicle, e->axle,
+                      rigid ? "a rigid tyre follows every kink of a rough road profile: give "
+                              "the tyres their stiffness (vehicle.axles[].tyre)"
+                            : "check the road (class, features) and the vehicle's tyres and "
+                              "suspensions");
+}
+
 /* The time loop: the approach with the vehicle step (landing on the bridge
  * entry), then the bridge step until every vehicle has left plus the free
  * vibration window.  *t_end receives the last time. */
@@ -564,6 +582,8 @@ static bd_status time_loop(ws_t *w, bd_vbi_sink *sink, double dt, double dt_app,
       if (st) break;
     }
     st = bd_vbi_step_advance(w, &t, h, out, sink, err);
+    if (st == BD_OK && out->n_contact_loss > BD_VBI_MAX_LOSSES_PER_CONTACT * w->ncont)
+      st = chatter_error(w, out, t, err);
     if (st == BD_OK && out->steps > max_steps)
       st = bd_error_set(err, BD_ERR_NUMERIC, "bd_vbi_run",
                         "more than %zu steps (t = %g s, dt = %g s): the vehicle never "
