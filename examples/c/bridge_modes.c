@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "bridgedyn/error.h"
 #include "bridgedyn/input.h"
 #include "bridgedyn/modes.h"
 #include "bridgedyn/sim.h"
@@ -25,6 +26,7 @@ int main(int argc, char **argv) {
     fprintf(stderr, "headers %s, library %s\n", BD_VERSION_STRING, bd_version());
     return 9;
   }
+  bd_errors_returned(); /* a GSL error comes back as a status, not an abort */
   bd_error err;
   bd_error_init(&err);
   bd_model *model = malloc(sizeof *model); /* large: on the heap */

@@ -70,6 +70,15 @@ void bd_error_set_file(bd_error *err, const char *file);
 /* "file: where: message" into buf (always NUL-terminated). */
 void bd_error_format(const bd_error *err, char *buf, size_t size);
 
+/* GSL errors come back as BD_ERR_NUMERIC statuses: the library checks every
+ * GSL status, but GSL's default error handler aborts the process before a
+ * failing GSL call returns.  This turns that default off
+ * (gsl_set_error_handler_off) unless the program has installed a handler of
+ * its own, which is kept.  The handler is process-global: call it once,
+ * before threads start.  bd_job_open calls it (job.h); a program that calls
+ * the core API without a job calls it itself, as the CLI does. */
+void bd_errors_returned(void);
+
 const char *bd_status_name(bd_status code);
 const char *bd_status_description(bd_status code);
 int bd_status_exit_code(bd_status code);

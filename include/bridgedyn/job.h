@@ -26,15 +26,15 @@
  * Threads: a job is used from one thread; its runs are parallel inside
  * (OpenMP, bd_job_options.threads) and deterministic for any thread count.
  * GSL errors: the library checks the status of every GSL call and returns
- * BD_ERR_NUMERICAL (error.h), but GSL's default error handler aborts the
+ * BD_ERR_NUMERIC (error.h), but GSL's default error handler aborts the
  * process before the call returns.  bd_job_open therefore turns that
- * default off (gsl_set_error_handler_off) when the program has installed
- * no handler of its own; a program's own handler is kept (it is
+ * default off with bd_errors_returned (error.h) when the program has
+ * installed no handler of its own; a program's own handler is kept (it is
  * process-global state: the library replaces only GSL's abort, which no
  * program calling a library that returns errors can want).  A program that
  * calls the core API without a job (bridge.h, modes.h, sim.h, study.h, ...)
- * calls gsl_set_error_handler_off() itself once, before its threads start,
- * as the CLI does.
+ * calls bd_errors_returned() itself once, before its threads start, as the
+ * CLI and examples/c/bridge_modes.c do.
  * Layer: io (the only layer that reads files).
  */
 #ifndef BRIDGEDYN_JOB_H

@@ -6,7 +6,6 @@
  * `bridgedyn --help` prints every command with its options (from the one
  * option table of cli_common.c): the man page is made from it (help2man).
  */
-#include <gsl/gsl_errno.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -66,7 +65,7 @@ static void usage(FILE *f) {
 }
 
 int main(int argc, char **argv) {
-  gsl_set_error_handler_off();
+  bd_errors_returned(); /* GSL errors as statuses, not an abort (error.h) */
   bd_outfile_cleanup_on_signals(); /* no temporary output left by Ctrl-C or kill */
   if (argc < 2) {
     short_usage();

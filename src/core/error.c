@@ -5,6 +5,13 @@
 #include <stdio.h>
 #include <string.h>
 
+#include <gsl/gsl_errno.h>
+
+void bd_errors_returned(void) {
+  gsl_error_handler_t *own = gsl_set_error_handler_off();
+  if (own) gsl_set_error_handler(own); /* the program's own: put back */
+}
+
 void bd_error_init(bd_error *err) {
   if (!err) return;
   memset(err, 0, sizeof *err);

@@ -14,7 +14,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
 
 #include "bridgedyn/input.h"
 #include "bridgedyn/sim.h"
@@ -28,16 +27,8 @@ bd_job_options bd_job_options_default(void) {
   return o;
 }
 
-/* GSL's default handler (NULL: abort) would end the process before any
- * GSL status reaches the caller as BD_ERR_NUMERICAL (job.h): off, unless the
- * program set a handler of its own, which is put back. */
-static void gsl_errors_returned(void) {
-  gsl_error_handler_t *own = gsl_set_error_handler_off();
-  if (own) gsl_set_error_handler(own);
-}
-
 bd_status bd_job_open(const char *input, const bd_job_options *o, bd_job **out, bd_error *err) {
-  gsl_errors_returned();
+  bd_errors_returned(); /* GSL's abort off (error.h) */
   if (!input || !out) return bd_error_set(err, BD_ERR_INTERNAL, "bd_job_open", "NULL argument");
   bd_job_options def = bd_job_options_default();
   if (!o) o = &def;
