@@ -197,23 +197,7 @@ static void modal_sum(const double *restrict tab, const double *restrict dq, siz
   }
 }
 
-/* One point of an instant that refines (bd_response_peak_ok): the total vp
- * into the running extremes and the test for a candidate of a smooth peak
- * (response_peak.c): in a smooth interval so far, the middle sample (t1) an
- * extreme of the last three, i.e. the differences d2 = v(t1) - v(t2) and
- * d0 = v(t1) - v(t) both >= 0 or both <= 0, not both 0 (flat: the parabola
- * c = 0, which the refinement rejects).  With the sign of the rise
- * s = sign(v(t) - v(t1)) = -sign(d0) and the last interval's st (the sign of
- * -d2, as a - b = -(b - a) in floating point, or BD_PEAK_ROUGH), that is
- * st != s and st not rough: st <= 0 for a rise, st 0 or 1 for a fall, st odd
- * (-1 or 1) when level.  The running maximum holds v(t1) (recorded last
- * step), so a fall cannot raise it and a rise cannot lower the minimum: one
- * comparison in the common case (both when level: equal, or a NaN, never in
- * a valid run, which makes a candidate whose refinement tracks nothing).  Returns the new count of
- * candidates (cand[nc] is written in any case: it has room for every
- * point). */
 typedef struct {
-  double *v0;
   const double *v1;
   signed char *state;
   size_t *cand;
@@ -224,15 +208,30 @@ typedef struct {
  * pointer may alias anything) would else make the compiler reload every
  * pointer of the peak state at each point. */
 static rec_view view_of(bd_response *r) {
-  rec_view w = {r->pk.v0, r->pk.v1, r->pk.state, r->pk.cand, r->tr_w};
+  rec_view w = {r->pk.v1, r->pk.state, r->pk.cand, r->tr_w};
   return w;
 }
 
+/* One point of an instant that refines (bd_response_peak_ok): the total vp
+ * (the caller has stored it in pk.v0[p]) into the running extremes and the
+ * test for a candidate of a smooth peak (response_peak.c): in a smooth
+ * interval so far, the middle sample (t1) an
+ * extreme of the last three, i.e. the differences d2 = v(t1) - v(t2) and
+ * d0 = v(t1) - v(t) both >= 0 or both <= 0, not both 0 (flat: the parabola
+ * c = 0, which the refinement rejects).  With the sign of the rise
+ * s = sign(v(t) - v(t1)) = -sign(d0) and the last interval's st (the sign of
+ * -d2, as a - b = -(b - a) in floating point, or BD_PEAK_ROUGH), that is
+ * st != s and st not rough: st <= 0 for a rise, st 0 or 1 for a fall, st odd
+ * (-1 or 1) when level.  The running maximum holds v(t1) (recorded last
+ * step), so a fall cannot raise it and a rise cannot lower the minimum: one
+ * comparison in the common case (both when level: equal, or a NaN, never in
+ * a valid run, which makes a candidate whose refinement tracks nothing).
+ * Returns the new count of candidates (cand[nc] is written in any case: it
+ * has room for every point). */
 static inline size_t record_point(const rec_view *w, size_t p, double vp, double t, size_t nc) {
   double u = w->v1[p];
   int st = w->state[p], c;
   bd_track *tr = w->tr + p;
-  w->v0[p] = vp;
   w->cand[nc] = p;
   if (vp > u) {
     w->state[p] = 1;
@@ -262,42 +261,46 @@ void bd_response_record(bd_response *r, double t, const double *q, size_t n_forc
 }
 
 /* The hot path of the record (a uniform EI, refined, the events listed):
- * the sweep of static_sweep fused with the pass over the points, section by
- * section (deflection and moment), the reactions after them; the same
- * arithmetic as static_sweep and the generic pass.  The linear part needs
- * the sweep's deflection at the last section first: the sums there are
- * those of every event section, added in section order (a sum that starts at
- * +0 is never -0, so the zero entries the sweep adds change nothing); the
- * sums advance only at the event sections.  Returns the count of
- * candidates. */
+ * the sweep of static_sweep writes the totals (static + dynamic) straight
+ * into pk.v0, segment by segment between the event sections (the sums
+ * advance only there), then one lean pass over all points tracks them (two
+ * loops: one with every array live spilled registers at each point).  The
+ * same arithmetic as static_sweep and the generic pass.  The linear part
+ * needs the sweep's deflection at the last section first: the sums there are
+ * those of every event section, added in section order (a sum that starts
+ * at +0 is never -0, so the zero entries the sweep adds change nothing).
+ * Returns the count of candidates. */
 static size_t record_fused(bd_response *r, double t, const double *ends) {
-  size_t ns = r->ns, np = r->np, nc = 0, q = 0;
-  const double *acc = r->acc, *xs = r->x, *dn = r->pk.dnew, *v = r->pk.v0;
+  size_t ns = r->ns, np = r->np, nc = 0;
+  const double *acc = r->acc, *xs = r->x, *dn = r->pk.dnew;
+  double *v = r->pk.v0;
   double m0 = ends[0], m3 = 3.0 * m0, k = -1.0 / (6.0 * r->EI0);
   const size_t *ev = r->ev_sec, n_ev = r->n_ev;
-  rec_view rv = view_of(r);
   double sm[4] = {0.0, 0.0, 0.0, 0.0};
   for (size_t e = 0; e < n_ev; e++)
     for (size_t i = 0; i < 4; i++) sm[i] += acc[4 * ev[e] + i];
   double lin0 = ends[1];
-  double lin1 = (ends[2] - ends[1] - static_deflection(m3, k, sm[0], sm[1], sm[2], sm[3], xs[ns - 1])) / r->length;
+  double lin1 = (ends[2] - ends[1] -
+                 static_deflection(m3, k, sm[0], sm[1], sm[2], sm[3], xs[ns - 1])) / r->length;
   double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-  for (size_t s = 0; s < ns; s++) {
-    if (q < n_ev && ev[q] == s) {
-      const double *a = acc + 4 * s;
+  for (size_t q = 0, s = 0; s < ns; q++) {
+    size_t end = q < n_ev ? ev[q] : ns; /* the sums hold until the next event section */
+    for (; s < end; s++) {
+      double x = xs[s];
+      v[s] = (static_deflection(m3, k, s0, s1, s2, s3, x) + (lin0 + lin1 * x)) + dn[s];
+      v[ns + s] = (m0 + s0 * x - s1) + dn[ns + s];
+    }
+    if (q < n_ev) {
+      const double *a = acc + 4 * end;
       s0 += a[0];
       s1 += a[1];
       s2 += a[2];
       s3 += a[3];
-      q++;
     }
-    double x = xs[s];
-    double w = (static_deflection(m3, k, s0, s1, s2, s3, x) + (lin0 + lin1 * x)) + dn[s];
-    double m = m0 + s0 * x - s1;
-    nc = record_point(&rv, s, w, t, nc);
-    nc = record_point(&rv, ns + s, m + dn[ns + s], t, nc);
   }
-  for (size_t p = 2 * ns; p < np; p++) nc = record_point(&rv, p, v[p] + dn[p], t, nc);
+  for (size_t p = 2 * ns; p < np; p++) v[p] += dn[p];
+  rec_view rv = view_of(r);
+  for (size_t p = 0; p < np; p++) nc = record_point(&rv, p, v[p], t, nc);
   return nc;
 }
 
@@ -332,17 +335,17 @@ void bd_response_record_phi(bd_response *r, double t, const double *q, size_t n_
   if (r->uniform_ei) { /* the deflections with their linear part (static_sweep) */
     for (size_t s = 0; s < ns; s++) {
       double vp = (v[s] + (lin[0] + lin[1] * r->x[s])) + dn[s];
-      if (ok) {
-        nc = record_point(&rv, s, vp, t, nc);
-      } else {
-        v[s] = vp;
-        bd_response_track(&r->tr_w[s], vp, t);
-      }
+      v[s] = vp;
+      if (ok) nc = record_point(&rv, s, vp, t, nc);
+      else bd_response_track(&r->tr_w[s], vp, t);
     }
     p0 = ns;
   }
   if (ok) {
-    for (size_t p = p0; p < np; p++) nc = record_point(&rv, p, v[p] + dn[p], t, nc);
+    for (size_t p = p0; p < np; p++) {
+      v[p] += dn[p];
+      nc = record_point(&rv, p, v[p], t, nc);
+    }
   } else {
     for (size_t p = p0; p < np; p++) {
       v[p] += dn[p];
