@@ -121,6 +121,11 @@ static void test_span_formulas(void) {
   bd_test_abs(bd_span_alpha(100.0 / 3.6, 29.2608, 4.42), 0.107, 0.0005,
               "alpha at 100 km/h on the Table 1 bridge");
   bd_test(bd_span_alpha(0.0, 29.2608, 4.42) == 0.0, "alpha of speed 0 is 0");
+  /* the inverse (the resonance check's speed at the peak alpha) */
+  double v = bd_span_alpha_speed(0.107, 29.2608, 4.42);
+  bd_test_rel(bd_span_alpha(v, 29.2608, 4.42), 0.107, 1e-15, "alpha of bd_span_alpha_speed(alpha)");
+  /* 0.107 is printed to half a unit of 0.001: the speed to 0.0005 / 0.107 of 100 km/h */
+  bd_test_abs(v, 100.0 / 3.6, 0.13, "speed of alpha = 0.107 on the Table 1 bridge [m/s]");
 }
 
 int main(void) {

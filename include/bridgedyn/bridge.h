@@ -87,6 +87,10 @@ double bd_span_f1_simple(double L, double EI, double mass);
  * frequency v / (2 L) over f1): v [m/s], L [m], f1 [Hz].  The one copy of the
  * formula (simulate's results[].alpha on the longest span, the resonance alpha rows, the design's Humar-Kashif alphas). */
 double bd_span_alpha(double v, double L, double f1);
+/* Its inverse: the speed v = 2 alpha L f1 [m/s] at which a span of L [m]
+ * and first frequency f1 [Hz] has the speed parameter alpha [-] (the
+ * resonance check's speed at the peak alpha). */
+double bd_span_alpha_speed(double alpha, double L, double f1);
 
 /* Position of support k (0..n_spans) [m]. */
 double bd_bridge_support_x(const bd_bridge *b, size_t k);

@@ -79,6 +79,8 @@ double bd_span_alpha(double v, double L, double f1) {
   return v / (2.0 * L * f1);
 }
 
+double bd_span_alpha_speed(double alpha, double L, double f1) { return 2.0 * alpha * L * f1; }
+
 double bd_bridge_support_x(const bd_bridge *b, size_t k) {
   if (!b) return 0.0;
   size_t n = span_count(b);

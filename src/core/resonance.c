@@ -168,7 +168,7 @@ static void check_alpha(const bd_resonance_input *in, double m, bd_resonance_res
     r->span = k;
     r->L = L;
     r->f1 = f1;
-    r->v_alpha = 2.0 * in->alpha_peak * L * f1;
+    r->v_alpha = bd_span_alpha_speed(in->alpha_peak, L, f1);
     interval_test t = test_interval(r->v_alpha, in->v_min, in->v_max, m);
     r->in_range = t.flag == BD_RES_INSIDE;
     r->flag = t.flag;
