@@ -335,6 +335,35 @@ static bd_status parse_roll(bd_in *in, const cJSON *j, const char *path, bd_vehi
   return st;
 }
 
+/* A rigid tyre under an axle with mass is refused: each landing of the
+ * wheel is then an impact without contact stiffness, and neither the time
+ * step nor the modes converge (a quarter car with a rigid tyre and 100 kg
+ * of unsprung mass gave a moment DAF of 416 on a smooth road; with axles of
+ * 600 and 1000 kg on a class B road, 4e6 contact losses per crossing).  The
+ * massless contact of the sprung mass and two-axle models is the
+ * [HumarKashif1993] idealisation and stays. */
+static bd_status rigid_tyre_mass(bd_in *in, const char *path, bd_vehicle_model model,
+                               const bd_vehicle *v) {
+  for (size_t j = 0; j < v->n_axles; j++) {
+    if (!(v->tyre[j].rigid && v->axle[j].mass > 0.0)) continue;
+    bd_path p;
+    if (model == BD_VMODEL_QUARTER_CAR) {
+      bd_in_path_key(p, path, "tyre_stiffness");
+    } else if (model == BD_VMODEL_GENERAL) {
+      snprintf(p, sizeof p, "%s.axles[%zu].tyre", path, j);
+    } else {
+      bd_in_path_key(p, path, "id");
+    }
+    return bd_in_error(in, p,
+                       "a rigid tyre under axle %zu of %g kg: each landing of the wheel is an "
+                       "impact without contact stiffness, and the DAF converges neither in the "
+                       "time step nor in the modes; give the tyre its stiffness [N/m], or "
+                       "use model \"sprung_mass\" (a massless contact)",
+                       j, v->axle[j].mass);
+  }
+  return BD_OK;
+}
+
 bd_status bd_in_parse_vehicle(bd_in *in, const cJSON *j, const char *path, size_t index,
                               bd_model *m) {
   if (!cJSON_IsObject(j)) return bd_in_type_error(in, path, "an object", j);
@@ -349,6 +378,7 @@ bd_status bd_in_parse_vehicle(bd_in *in, const cJSON *j, const char *path, size_
   memset(&fv, 0, sizeof fv);
   if (st == BD_OK) st = vehicle_models[model].parse(in, j, path, e, &fv);
   if (st == BD_OK) st = parse_roll(in, j, path, &e->vehicle);
+  if (st == BD_OK) st = rigid_tyre_mass(in, path, e->model, &e->vehicle);
   if (st != BD_OK) return st;
   if (e->initial_bounce != 0.0 && e->vehicle.n_bodies == 0) {
     bd_path p;
