@@ -284,9 +284,11 @@ bd_status bd_influence_alloc(const bd_bridge *b, bd_response_kind kind,
   return BD_OK;
 }
 
-/* Section s's line at a in element e of length h with shape values N. */
-static double eval_in(const bd_influence *il, size_t s, size_t e, double h, const double *N,
-                      double a) {
+/* Section s's line at a in element e of length h with shape values N
+ * (inline: the static extremes' scan runs it for every section of a batch
+ * at every position, a call costs as much as its arithmetic). */
+static inline double eval_in(const bd_influence *il, size_t s, size_t e, double h,
+                             const double *N, double a) {
   const double *c = il->coef + (s * (il->n_nodes - 1) + e) * 4;
   double r = c[0] * N[0] + c[1] * N[1] + c[2] * N[2] + c[3] * N[3];
   if (il->kind != BD_RESP_REACTION && e == il->sec_el[s])
