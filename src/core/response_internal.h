@@ -31,7 +31,8 @@ typedef struct {
   double max, t_max, min, t_min;
 } bd_track;
 
-/* Points per block of the record's modal sum (response_record.c). */
+/* Points per block of the record's modal sum: the widest block of bd_cols_dot (cols_dot.h), so
+ * that a padded row runs in whole blocks. */
 #define BD_RESPONSE_MODAL_BLOCK 8
 
 /* Peaks between samples (bd_response_record): the last recorded instant,

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "bridgedyn/response.h"
+#include "cols_dot.h"
 #include "response_internal.h"
 
 /* ---- the static part ----------------------------------------------------
@@ -165,37 +166,6 @@ static void static_part(bd_response *r, size_t n_forces, const double *x_force,
   ends[2] = wl;
 }
 
-/* dn[p] = sum_i tab[i np + p] dq[i], i ascending, for p < np (a multiple of
- * BD_RESPONSE_MODAL_BLOCK, 8): per point the order of a dot product, eight
- * points at a time (independent accumulators, which the compiler keeps in
- * vector registers; one load of dq[i] serves eight). */
-_Static_assert(BD_RESPONSE_MODAL_BLOCK == 8, "modal_sum takes eight points at a time");
-static void modal_sum(const double *restrict tab, const double *restrict dq, size_t nm,
-                      size_t np, double *restrict dn) {
-  for (size_t p = 0; p < np; p += 8) {
-    double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0, a4 = 0.0, a5 = 0.0, a6 = 0.0, a7 = 0.0;
-    for (size_t i = 0; i < nm; i++) {
-      const double *row = tab + i * np + p, d = dq[i];
-      a0 += row[0] * d;
-      a1 += row[1] * d;
-      a2 += row[2] * d;
-      a3 += row[3] * d;
-      a4 += row[4] * d;
-      a5 += row[5] * d;
-      a6 += row[6] * d;
-      a7 += row[7] * d;
-    }
-    double *o = dn + p;
-    o[0] = a0;
-    o[1] = a1;
-    o[2] = a2;
-    o[3] = a3;
-    o[4] = a4;
-    o[5] = a5;
-    o[6] = a6;
-    o[7] = a7;
-  }
-}
 
 typedef struct {
   const double *v1;
@@ -319,7 +289,9 @@ void bd_response_record_phi(bd_response *r, double t, const double *q, size_t n_
   memcpy(r->dq, q, nm * sizeof *q);
   static_part(r, n_forces, x_force, force, phi, v, ends);
   sort_events(r);
-  modal_sum(r->modal_t, r->dq, nm, r->np_pad, dn);
+  /* dn = the (modes x points) table times dq: mode by mode along all points, per point
+   * the order of a dot product (the table rows padded to whole blocks of 8) */
+  bd_cols_dot(r->modal_t, r->np_pad, r->dq, nm, r->np_pad, 0, dn);
   int ok = bd_response_peak_ok(r, t, n_forces);
   if (ok && r->uniform_ei && r->n_ev != BD_RESPONSE_EV_OVERFLOW) {
     pk->n_cand = record_fused(r, t, ends);

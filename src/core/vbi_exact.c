@@ -117,7 +117,7 @@ static void blocks_build(ws_t *w) {
 
 /* LU of each block and its explicit inverse, stored by columns (a step then
  * costs one small matrix-vector product per vehicle instead of the
- * triangular solves of the whole block, bd_vbi_cols_dot_add).  Returns 1 on
+ * triangular solves of the whole block, bd_cols_dot_add).  Returns 1 on
  * a zero pivot. */
 static int blocks_factor(ws_t *w) {
   size_t nloc = w->nloc;
@@ -152,14 +152,14 @@ static void vehicle_solve(ws_t *w, const double *b, double *y) {
     const size_t *idx = w->bk_idx + w->bk_off[k];
     if (w->bk_contig[k] && n > 0) { /* its rows in one run: no gather, no scatter */
       memset(y + idx[0], 0, n * sizeof *y);
-      bd_vbi_cols_dot_add(w->bk_inv + w->bk_ioff[k], n, b + idx[0], n, n, y + idx[0]);
+      bd_cols_dot_add(w->bk_inv + w->bk_ioff[k], n, b + idx[0], n, n, y + idx[0]);
       continue;
     }
     for (size_t q = 0; q < n; q++) {
       g[q] = b[idx[q]];
       s[q] = 0.0;
     }
-    bd_vbi_cols_dot_add(w->bk_inv + w->bk_ioff[k], n, g, n, n, s);
+    bd_cols_dot_add(w->bk_inv + w->bk_ioff[k], n, g, n, n, s);
     for (size_t p = 0; p < n; p++) y[idx[p]] = s[p];
   }
 }

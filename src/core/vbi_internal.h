@@ -18,6 +18,7 @@
 #include <gsl/gsl_math.h>
 
 #include "bridgedyn/vbi.h"
+#include "cols_dot.h"
 #include "modal_step.h"
 
 #define PI M_PI /* GSL's pi (bridgedyn/constants.h) */
@@ -106,7 +107,7 @@ typedef struct {
   double *omega, *zeta;
   /* vehicle internal: diag mass, dense C, K (n_v x n_v) */
   double *Mv, *Cv, *Kv;
-  double *Cvt;               /* C transposed (by columns, for bd_vbi_cols_dot_add) */
+  double *Cvt;               /* C transposed (by columns, for bd_cols_dot_add) */
   /* state */
   double *u, *v, *a, *u1, *v1, *a1;
   double *lam;               /* multipliers of the last solve */
@@ -289,71 +290,6 @@ typedef struct {
 static inline nm_coef newmark(double h) {
   nm_coef c = {4.0 / (h * h), 2.0 / h, 4.0 / h, 1.0};
   return c;
-}
-
-/* s[p] += sum_q At[q ldt + p] x[q] for p < np, q < nq: the product with a
- * matrix stored by columns (column q at At + q ldt), q ascending per row:
- * the order of one dot product, so the same rounding as the row-by-row
- * product.  Eight rows at a time, then four, two and one: independent sums
- * that the compiler keeps in vector registers, one load of x[q] for all of
- * them (the row-major form, four rows at once, took about twice the
- * instructions, and its leftover rows ran as one chain of additions). */
-static inline void bd_vbi_cols_dot_add(const double *restrict At, size_t ldt,
-                                       const double *restrict x, size_t nq, size_t np,
-                                       double *restrict s) {
-  size_t p = 0;
-  for (; p + 8 <= np; p += 8) {
-    double a0 = s[p], a1 = s[p + 1], a2 = s[p + 2], a3 = s[p + 3];
-    double a4 = s[p + 4], a5 = s[p + 5], a6 = s[p + 6], a7 = s[p + 7];
-    for (size_t q = 0; q < nq; q++) {
-      const double *c = At + q * ldt + p, xq = x[q];
-      a0 += c[0] * xq;
-      a1 += c[1] * xq;
-      a2 += c[2] * xq;
-      a3 += c[3] * xq;
-      a4 += c[4] * xq;
-      a5 += c[5] * xq;
-      a6 += c[6] * xq;
-      a7 += c[7] * xq;
-    }
-    s[p] = a0;
-    s[p + 1] = a1;
-    s[p + 2] = a2;
-    s[p + 3] = a3;
-    s[p + 4] = a4;
-    s[p + 5] = a5;
-    s[p + 6] = a6;
-    s[p + 7] = a7;
-  }
-  for (; p + 4 <= np; p += 4) {
-    double a0 = s[p], a1 = s[p + 1], a2 = s[p + 2], a3 = s[p + 3];
-    for (size_t q = 0; q < nq; q++) {
-      const double *c = At + q * ldt + p, xq = x[q];
-      a0 += c[0] * xq;
-      a1 += c[1] * xq;
-      a2 += c[2] * xq;
-      a3 += c[3] * xq;
-    }
-    s[p] = a0;
-    s[p + 1] = a1;
-    s[p + 2] = a2;
-    s[p + 3] = a3;
-  }
-  for (; p + 2 <= np; p += 2) {
-    double a0 = s[p], a1 = s[p + 1];
-    for (size_t q = 0; q < nq; q++) {
-      const double *c = At + q * ldt + p, xq = x[q];
-      a0 += c[0] * xq;
-      a1 += c[1] * xq;
-    }
-    s[p] = a0;
-    s[p + 1] = a1;
-  }
-  for (; p < np; p++) {
-    double a = s[p];
-    for (size_t q = 0; q < nq; q++) a += At[q * ldt + p] * x[q];
-    s[p] = a;
-  }
 }
 
 /* Speed of a contact point along x (signed by the direction) [m/s]. */

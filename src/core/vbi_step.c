@@ -152,7 +152,7 @@ void bd_vbi_assemble_rhs(ws_t *w, double t1, double h) {
       y[gi] = k.a1 * w->u[gi] + w->v[gi];
       mv[gi - j0] = w->Mv[gi - w->nm] * (k.a0 * w->u[gi] + k.a2 * w->v[gi] + k.a3 * w->a[gi]);
     }
-    bd_vbi_cols_dot_add(w->Cvt + (j0 - w->nm) * (w->nv + 1), w->nv, y + j0, j1 - j0, j1 - j0, mv);
+    bd_cols_dot_add(w->Cvt + (j0 - w->nm) * (w->nv + 1), w->nv, y + j0, j1 - j0, j1 - j0, mv);
     for (size_t gi = j0; gi < j1; gi++) w->bd[gi - off] += mv[gi - j0];
   }
   for (size_t l = 0; l < w->n_live; l++) { /* not the detached vehicles: held */
