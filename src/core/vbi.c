@@ -541,7 +541,7 @@ static bd_status time_loop(ws_t *w, bd_vbi_sink *sink, double dt, double dt_app,
   bd_status st = BD_OK;
   double t_need = 0.0;
   for (size_t k = 0; k < w->nveh; k++) {
-    double S = bd_vehicle_length(&w->veh[k].in->vehicle), x = w->veh[k].x;
+    double S = w->veh[k].length, x = w->veh[k].x;
     double dist = w->veh[k].in->direction < 0 ? x + S : w->L - x + S;
     if (dist > 0.0 && w->veh[k].in->speed > 0.0) t_need = fmax(t_need, dist / w->veh[k].in->speed);
   }

@@ -118,7 +118,7 @@ typedef struct {
   /* per contact: 1 while its rows of phi and dphi (phz) or of phi0 and
    * dphi0 (phz0) hold zeros only (off the bridge); swapped with them.  The
    * rows of a contact off the bridge are then not cleared again, and the
-   * products with them skipped (B_dot, D_dot: a sum of zeros) */
+   * products with them skipped (B_dot, trial_dots: a sum of zeros) */
   unsigned char *phz, *phz0;
   unsigned char phz_buf[2][BD_VBI_MAX_CONTACTS];
   /* linear system */

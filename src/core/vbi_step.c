@@ -257,8 +257,9 @@ int bd_vbi_newmark_rates(ws_t *w, double h, size_t i0, size_t i1) {
   return 0;
 }
 
-/* B_dot(u1), B_dot(v1) and D_dot(u1) of contact c in one pass over its
- * modal rows (each sum in its own order: the same values). */
+/* B_dot(u1), B_dot(v1) and the bridge slope term -sum vc phi'_i u1_i of
+ * contact c in one pass over its modal rows (each sum in its own order, as
+ * three separate passes would give). */
 static void trial_dots(const ws_t *w, size_t c, double vc, double *bu, double *bv, double *du) {
   const contact_t *C = &w->con[c];
   double su = w->u1[C->dof], sv = w->v1[C->dof], sd = 0.0;
