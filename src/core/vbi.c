@@ -475,6 +475,7 @@ bd_status bd_vbi_ws_setup(ws_t *w, const bd_vbi_bridge *br, const bd_road *road,
   for (size_t i = 0; i < w->nv; i++) /* C by columns (assemble_rhs) */
     for (size_t j = 0; j < w->nv; j++) w->Cvt[j * w->nv + i] = w->Cv[i * w->nv + j];
   bd_vbi_live_update(w);
+  w->lean = bd_vbi_lean_applies(w);
   return BD_OK;
 }
 

@@ -133,14 +133,14 @@ static int blocks_factor(ws_t *w) {
       memset(e, 0, n * sizeof *e);
       e[q] = 1.0;
       bd_vbi_lu_solve(lu, n, w->bk_piv, e, col);
-      memcpy(inv + q * n, col, n * sizeof *col); /* by columns (vehicle_solve) */
+      memcpy(inv + q * n, col, n * sizeof *col); /* by columns (bd_vbi_vehicle_solve) */
     }
   }
   return 0;
 }
 
 /* y = A_vv^-1 b: one product per vehicle block, or the dense LU. */
-static void vehicle_solve(ws_t *w, const double *b, double *y) {
+void bd_vbi_vehicle_solve(ws_t *w, const double *b, double *y) {
   if (w->bk_n == 0) {
     if (w->nloc > 0) bd_vbi_lu_solve(w->Ad, w->nloc, w->piv, b, y);
     return;
@@ -516,7 +516,7 @@ bd_status bd_vbi_exact_solve(ws_t *w, double t1, double h, bd_error *err) {
   bd_vbi_assemble_rhs(w, t1, h); /* the vehicle on rigid ground */
   w->active = act;
   size_t m = act ? couple(w, cf, h) : 0;
-  vehicle_solve(w, w->bd, w->ex_y);
+  bd_vbi_vehicle_solve(w, w->bd, w->ex_y);
   if (solve_forces(w, m))
     return bd_error_set(err, BD_ERR_NUMERIC, FN,
                         "singular contact-force system at t = %g s, h = %g s", t1, h);

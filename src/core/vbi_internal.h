@@ -178,6 +178,8 @@ typedef struct {
    * per-step loops visit these only */
   size_t n_live, live[BD_VBI_MAX_CONTACTS];
   size_t n_live_fr, live_fr[BD_VBI_MAX_CONTACTS];
+  int lean;                  /* the model takes the lean approach step (vbi_lean.c) */
+  size_t n_lean;             /* steps it took (tests/test_vbi_lean.c) */
 } ws_t;
 
 enum { CON_JOINT = 0, CON_TYRE = 1, CON_STICK = 2 };
@@ -281,6 +283,8 @@ void bd_vbi_assemble_rhs(ws_t *w, double t1, double h);
 /* Newmark update of the vehicle DOFs' rates from u1 (vbi_step.c); returns 1
  * on a non-finite state. */
 int bd_vbi_newmark_rates(ws_t *w, double h, size_t i0, size_t i1);
+/* y = A_vv^-1 b with the factorisation of the vehicle block (vbi_exact.c). */
+void bd_vbi_vehicle_solve(ws_t *w, const double *b, double *y);
 
 /* Newmark average-acceleration coefficients for step h. */
 typedef struct {
@@ -292,10 +296,37 @@ static inline nm_coef newmark(double h) {
   return c;
 }
 
+/* The bridge-free part of the right-hand side: each vehicle's M (a0 u + a2 v
+ * + a3 a) + C y into w->bd, y = a1 u + v into y (its vehicle rows; vbi_step.c),
+ * and the acceptance of a trial step (the trial state becomes the state). */
+void bd_vbi_rhs_vehicles(ws_t *w, nm_coef k, double *y);
+void bd_vbi_accept(ws_t *w);
+
+/* vbi_lean.c: the lean approach step.  applies: the model is one the lean
+ * step can take (set once, after the initial state); step: takes the step
+ * t -> t + h as bd_vbi_step_advance would, bit for bit, and returns 1, or
+ * returns 0 with nothing changed but trial values when the general step must
+ * take it (the bridge loaded, an event in the step, a vehicle detached). */
+int bd_vbi_lean_applies(const ws_t *w);
+int bd_vbi_lean_step(ws_t *w, double *t, double h, bd_vbi_result *out, bd_vbi_sink *sink);
+
 /* Speed of a contact point along x (signed by the direction) [m/s]. */
 static inline double contact_speed(const ws_t *w, const contact_t *C) {
   const vrun_t *R = &w->veh[C->veh];
   return R->dir * R->v1;
+}
+
+/* An elastic tyre in contact (vbi_step.c, vbi_lean.c: one formula each).
+ * Its term of the Newmark right-hand side on its axle row: c_t B.y minus
+ * k_t r + c_t r' at the trial end (r, r' of the road under it; By = B.y, y =
+ * a1 u0 + v0), and its trial force from the compression increment D and its
+ * rate Dd. */
+static inline double tyre_rhs(const contact_t *C, double vc, double By) {
+  double r = C->r1, rdot = vc * C->s1;
+  return C->ct * By - (C->kt * r + C->ct * rdot);
+}
+static inline double tyre_force(const contact_t *C, double D, double Dd) {
+  return C->P + C->kt * D + C->ct * Dd;
 }
 
 static inline int has_bridge(const ws_t *w) { return w->m || w->deck; }

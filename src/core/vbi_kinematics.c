@@ -25,7 +25,7 @@ void bd_vbi_kinematics_trial(ws_t *w, double t0, double h) {
     if (in->braking && isnan(R->t_brake) && dir * (R->x - in->brake_x) >= 0.0)
       R->t_brake1 = t0; /* passes brake_x: brakes from this step on */
     if (isnan(R->t_brake1)) {
-      R->x1 = R->x + dir * R->v * h;
+      R->x1 = bd_vbi_vehicle_x1(R, h);
       R->v1 = R->v;
       continue;
     }
@@ -67,8 +67,7 @@ void bd_vbi_contacts_trial(ws_t *w) {
   for (size_t l = 0; l < w->n_live; l++) { /* a detached vehicle's stay, off the bridge */
     size_t c = w->live[l];
     contact_t *C = &w->con[c];
-    const vrun_t *R = &w->veh[C->veh];
-    C->x1 = R->x1 - R->dir * R->in->vehicle.axle[C->axle].x;
+    C->x1 = bd_vbi_contact_x1(w, C);
     bd_road_eval(w->road, C->x1, &C->r1, &C->s1);
     double *ph = w->phi + c * w->nm, *dph = w->dphi + c * w->nm;
     if (w->nm && on_bridge(w, C->x1)) {

@@ -134,15 +134,7 @@ static double fr_delta(const friction_t *F, const double *x) {
 
 static void rhs_add(ws_t *w, size_t g, double val) { w->bd[loc(w, g)] += val; }
 
-void bd_vbi_assemble_rhs(ws_t *w, double t1, double h) {
-  nm_coef k = newmark(h);
-  memset(w->bd, 0, w->nloc * sizeof(double));
-  double *y = w->tmp; /* a1 u0 + v0 (the bridge part only while it is active) */
-  for (size_t i = 0; w->active && i < w->nm; i++) y[i] = k.a1 * w->u[i] + w->v[i];
-  if (w->active)
-    for (size_t i = 0; i < w->nm; i++)
-      rhs_add(w, i, k.a0 * w->u[i] + k.a2 * w->v[i] + k.a3 * w->a[i] +
-                        2.0 * w->zeta[i] * w->omega[i] * y[i]);
+void bd_vbi_rhs_vehicles(ws_t *w, nm_coef k, double *y) {
   size_t off = w->active ? 0 : w->nm; /* local row of global DOF g: g - off (loc) */
   for (size_t q = 0; q < w->nveh; q++) { /* C is block diagonal by vehicle */
     if (w->veh[q].detached) continue; /* on its own clock: held */
@@ -155,6 +147,18 @@ void bd_vbi_assemble_rhs(ws_t *w, double t1, double h) {
     bd_cols_dot_add(w->Cvt + (j0 - w->nm) * (w->nv + 1), w->nv, y + j0, j1 - j0, j1 - j0, mv);
     for (size_t gi = j0; gi < j1; gi++) w->bd[gi - off] += mv[gi - j0];
   }
+}
+
+void bd_vbi_assemble_rhs(ws_t *w, double t1, double h) {
+  nm_coef k = newmark(h);
+  memset(w->bd, 0, w->nloc * sizeof(double));
+  double *y = w->tmp; /* a1 u0 + v0 (the bridge part only while it is active) */
+  for (size_t i = 0; w->active && i < w->nm; i++) y[i] = k.a1 * w->u[i] + w->v[i];
+  if (w->active)
+    for (size_t i = 0; i < w->nm; i++)
+      rhs_add(w, i, k.a0 * w->u[i] + k.a2 * w->v[i] + k.a3 * w->a[i] +
+                        2.0 * w->zeta[i] * w->omega[i] * y[i]);
+  bd_vbi_rhs_vehicles(w, k, y);
   for (size_t l = 0; l < w->n_live; l++) { /* not the detached vehicles: held */
     size_t c = w->live[l];
     const contact_t *C = &w->con[c];
@@ -168,8 +172,7 @@ void bd_vbi_assemble_rhs(ws_t *w, double t1, double h) {
       continue;
     }
     if (C->rigid) continue;
-    double r = C->r1, rdot = vc * C->s1;
-    double val = C->ct * B_dot(w, c, y) - (C->kt * r + C->ct * rdot);
+    double val = tyre_rhs(C, vc, B_dot(w, c, y));
     rhs_add(w, C->dof, val);
     if (w->active)
       for (size_t i = 0; i < w->nm; i++) rhs_add(w, i, -ph[i] * val);
@@ -298,12 +301,8 @@ static void trial_forces(ws_t *w) {
       C->g1 = -(C->Ds + D); /* stays airborne while the tyre is not compressed */
       continue;
     }
-    if (C->rigid) {
-      C->F1 = C->P; /* + multiplier, below */
-    } else {
-      double Dd = bv + du + vc * C->s1;
-      C->F1 = C->P + C->kt * D + C->ct * Dd;
-    }
+    if (C->rigid) C->F1 = C->P; /* + multiplier, below */
+    else C->F1 = tyre_force(C, D, bv + du + vc * C->s1);
   }
   for (size_t r = 0; r < w->ncon; r++) {
     size_t id = w->con_index[r];
@@ -447,7 +446,7 @@ static void switch_event(ws_t *w, size_t e, double t, bd_vbi_result *out) {
   w->factor_valid = 0;
 }
 
-static void accept(ws_t *w) {
+void bd_vbi_accept(ws_t *w) {
   double *t;
   t = w->u; w->u = w->u1; w->u1 = t;
   t = w->v; w->v = w->v1; w->v1 = t;
@@ -494,6 +493,7 @@ static bd_status trial(ws_t *w, double t, double h, bd_error *err) {
  * sink (responses, history).  *t is advanced. */
 bd_status bd_vbi_step_advance(ws_t *w, double *t, double h_full, bd_vbi_result *out,
                               bd_vbi_sink *sink, bd_error *err) {
+  if (w->lean && bd_vbi_lean_step(w, t, h_full, out, sink)) return BD_OK; /* vbi_lean.c */
   double remaining = h_full, tol = w->p->event_tolerance * h_full;
   while (remaining > tol) {
     double h = remaining;
@@ -540,7 +540,7 @@ bd_status bd_vbi_step_advance(ws_t *w, double *t, double h_full, bd_vbi_result *
       w->factor_valid = 0;
     }
     size_t tw = target != NONE ? bd_vbi_event_twin(w, target, 0, h, tol) : NONE;
-    accept(w);
+    bd_vbi_accept(w);
     *t += h;
     remaining -= h;
     out->steps++;
