@@ -38,6 +38,7 @@
 #include "bridgedyn/road.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -58,6 +59,9 @@ struct bd_road {
   double *slope;           /* [-] its slope per cell, (r[j+1] - r[j]) / dx (n - 1):
                               tabulated once, as the solvers ask for it at every
                               axle and step (a division each) */
+  double u_last;            /* (double)(n - 1), the last point in cells; -1 when
+                              n < 2 (no cell): kept for locate, which runs at
+                              every axle and step */
   size_t n_features;
   bd_road_feature *features; /* copies */
 };
@@ -433,6 +437,7 @@ static bd_status alloc_road(const bd_road_params *p, bd_road **out, bd_error *er
   road->dx = p->dx;
   const double span = p->approach_length + p->bridge_length + p->exit_length;
   road->n = (size_t)ceil(span / p->dx - 1e-9) + 1; /* x_max >= x_min + span */
+  road->u_last = road->n >= 2 ? (double)(road->n - 1) : -1.0;
   road->r = calloc(road->n, sizeof *road->r);
   road->n_features = p->n_features;
   if (p->n_features > 0) road->features = malloc(p->n_features * sizeof *road->features);
@@ -502,15 +507,17 @@ const double *bd_road_table(const bd_road *road, size_t *n) {
   return road ? road->r : NULL;
 }
 
-/* Cell index j and fraction t in [0, 1] of x; 0 when x is outside. */
+/* Cell index j and fraction t in [0, 1] of x; 0 when x is outside.  The
+ * conversions go through int64_t: u is in [0, n - 1] here, where they give
+ * the values of size_t's, in one instruction each instead of the branches an
+ * unsigned conversion takes (this runs at every axle and step). */
 static int locate(const bd_road *road, double x, size_t *j, double *t) {
   const double u = (x - road->x_min) / road->dx;
-  const double last = (double)(road->n - 1);
-  if (!(u >= 0.0) || u > last || road->n < 2) return 0;
-  size_t i = (size_t)u;
+  if (!(u >= 0.0) || u > road->u_last) return 0;
+  size_t i = (size_t)(int64_t)u;
   if (i >= road->n - 1) i = road->n - 2; /* x == x_max: last cell, t = 1 */
   *j = i;
-  *t = u - (double)i;
+  *t = u - (double)(int64_t)i;
   return 1;
 }
 
@@ -540,6 +547,20 @@ double bd_road_slope(const bd_road *road, double x) {
   return s;
 }
 
+/* The features' elevation and slope at x added to *r and *s.  Not inlined:
+ * bd_road_eval without features (the common road) then needs no saved
+ * registers or stack frame. */
+static __attribute__((noinline)) void add_features(const bd_road *road, double x, double *r,
+                                                   double *s) {
+  double re = *r, sl = *s;
+  for (size_t i = 0; i < road->n_features; i++) {
+    re += bd_road_feature_elevation(&road->features[i], x);
+    sl += bd_road_feature_slope(&road->features[i], x);
+  }
+  *r = re;
+  *s = sl;
+}
+
 void bd_road_eval(const bd_road *road, double x, double *elevation, double *slope) {
   size_t j;
   double t;
@@ -548,10 +569,7 @@ void bd_road_eval(const bd_road *road, double x, double *elevation, double *slop
     return;
   }
   double r = cell_elevation(road, j, t), s = cell_slope(road, j);
-  for (size_t i = 0; i < road->n_features; i++) {
-    r += bd_road_feature_elevation(&road->features[i], x);
-    s += bd_road_feature_slope(&road->features[i], x);
-  }
+  if (road->n_features) add_features(road, x, &r, &s);
   *elevation = r;
   *slope = s;
 }
