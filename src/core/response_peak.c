@@ -86,8 +86,31 @@ static void smooth_peak(bd_response *r, size_t p, double t, int top) {
   double d1 = (v1 - v2) / h1, d2 = (v - v1) / h2, c = (d2 - d1) / (h1 + h2);
   if (!(top ? c < 0.0 : c > 0.0)) return;
   double tau = 0.5 * (pk->t2 + pk->t1) - d1 / (2.0 * c);
-  tau = fmin(fmax(tau, pk->t2), t);
+  tau = tau > pk->t2 ? tau : pk->t2; /* fmax(tau, t2), NaN included, without the call */
+  tau = tau < t ? tau : t;           /* fmin(tau, t): tau is not NaN here */
   bd_response_track(point_track(r, p), v2 + d1 * (tau - pk->t2) + c * (tau - pk->t2) * (tau - pk->t1), tau);
+}
+
+/* 1 when the parabola of smooth_peak through point p's last three samples
+ * cannot raise its running maximum (top) or lower its minimum: the peak
+ * refinement would track nothing.  Bound: the parabola is concave (top)
+ * through (t2, v2), (t1, v1), (t, v0) with v1 the largest, so it lies below
+ * its tangent at t1, whose slope is at most the secant's over [t2, t1],
+ * (v1 - v2) / h1, and at least the secant's over [t1, t], (v0 - v1) / h2:
+ * on [t2, t] it exceeds v1 by at most B = max((v1 - v2) h2 / h1,
+ * (v1 - v0) h1 / h2) (r21 = h2 / h1, r12 = h1 / h2), and below v1 the same
+ * for a bottom.  The margin (twice B and 1e-9 of the magnitudes) covers the
+ * rounding of the evaluation many times over; a NaN skips nothing.  A
+ * candidate that passes is refined as before, so the tracks are bit for bit
+ * those without the test (most candidates, late in a crossing, are far
+ * below the extreme of their point: the three divisions of a refinement
+ * are saved). */
+static int cannot_raise(const bd_peak *pk, const bd_track *tr, size_t p, int top, double r21,
+                        double r12) {
+  double v1 = pk->v1[p], da = fabs(v1 - pk->v2[p]), db = fabs(v1 - pk->v0[p]);
+  double b = da * r21 > db * r12 ? da * r21 : db * r12;
+  double m = 2.0 * b + 1e-9 * (fabs(v1) + da + db + b);
+  return top ? v1 + m < tr->max : v1 - m > tr->min;
 }
 
 void bd_response_peak_refine(bd_response *r, double t, size_t nf, const double *x, const double *f) {
@@ -98,11 +121,14 @@ void bd_response_peak_refine(bd_response *r, double t, size_t nf, const double *
     /* the candidates (found by the record; each point's refinement touches
      * only its own track, so their order does not matter) whose two intervals
      * had no kink: the vertex of their parabola */
+    double h1 = pk->t1 - pk->t2, h2 = t - pk->t1, r21 = h2 / h1, r12 = h1 / h2;
     for (size_t k = 0; k < pk->n_cand; k++) {
       size_t p = pk->cand[k];
       if (pk->state[p] == BD_PEAK_ROUGH) continue;
       double d2 = pk->v1[p] - pk->v2[p], d0 = pk->v1[p] - pk->v0[p];
-      smooth_peak(r, p, t, (d2 >= 0.0) & (d0 >= 0.0));
+      int top = (d2 >= 0.0) & (d0 >= 0.0);
+      if (cannot_raise(pk, point_track(r, p), p, top, r21, r12)) continue;
+      smooth_peak(r, p, t, top);
     }
   } else {
     memset(pk->state, BD_PEAK_ROUGH, np);
