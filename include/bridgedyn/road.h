@@ -157,6 +157,25 @@ double bd_road_slope(const bd_road *road, double x);
  * *slope [-] at x [m]. */
 void bd_road_eval(const bd_road *road, double x, double *elevation, double *slope);
 
+/* The slope kinks of the discrete features: both ends of every half-sine
+ * bump and of every ramp, where the slope of the road jumps (a rigid tyre's
+ * ground rate jumps there, vbi.c).  Sorted ascending, duplicates merged,
+ * built once by bd_road_build (the road owns the array; *n receives the
+ * count, NULL when there is none or road is NULL).  The rectangular features
+ * are steps of the elevation, not kinks, and the tabulated part (random,
+ * measured) has a kink at every cell and is not listed. */
+const double *bd_road_kinks(const bd_road *road, size_t *n);
+
+/* The first kink of bd_road_kinks strictly ahead of x [m] in direction dir
+ * (> 0: x increasing, < 0: decreasing) into *xk [m]: 1, or 0 (and *xk
+ * untouched) when there is none.  O(log n), allocates nothing. */
+int bd_road_next_kink(const bd_road *road, double x, int dir, double *xk);
+
+/* The one-sided slope dr/dx [-] just ahead of x [m] in direction dir: the
+ * limit of bd_road_slope from that side (at a kink, the slope after it).
+ * Outside the tabulated range and road == NULL: 0. */
+double bd_road_slope_ahead(const bd_road *road, double x, int dir);
+
 /* Table access (for plots and tests): x_min, x_max [m], and the n tabulated
  * values (random + measured, filtered; features NOT included). */
 double bd_road_x_min(const bd_road *road);

@@ -64,6 +64,10 @@ struct bd_road {
                               every axle and step */
   size_t n_features;
   bd_road_feature *features; /* copies */
+  size_t n_kinks;
+  double *kinks;             /* the features' slope kinks [m], ascending (bd_road_kinks):
+                                sorted once here, as a rigid tyre's step asks for the
+                                next one at every step */
 };
 
 /* ---- ISO 8608 helpers ---------------------------------------------------- */
@@ -166,6 +170,27 @@ double bd_road_feature_slope(const bd_road_feature *f, double x) {
   case BD_ROAD_PLANK:
   case BD_ROAD_GAP:
     return 0.0; /* rectangles: steps at the edges, flat elsewhere */
+  }
+  return 0.0;
+}
+
+/* The one-sided slope of feature f just ahead of x in direction dir: the
+ * closed form of bd_road_feature_slope on the half-open piece that starts at
+ * x in that direction. */
+static double feature_slope_ahead(const bd_road_feature *f, double x, int dir) {
+  const double u = x - f->position;
+  switch (f->kind) {
+  case BD_ROAD_BUMP:
+    if (dir > 0 ? (u >= 0.0 && u < f->length) : (u > 0.0 && u <= f->length))
+      return f->height * M_PI / f->length * cos(M_PI * u / f->length);
+    return 0.0;
+  case BD_ROAD_RAMP:
+    if (dir > 0 ? (u >= -f->length && u < 0.0) : (u > -f->length && u <= 0.0))
+      return f->height / f->length;
+    return 0.0;
+  case BD_ROAD_PLANK:
+  case BD_ROAD_GAP:
+    return 0.0;
   }
   return 0.0;
 }
@@ -466,6 +491,39 @@ static bd_status tabulate_slope(bd_road *road, bd_error *err) {
   return BD_OK;
 }
 
+static int cmp_double(const void *a, const void *b) {
+  const double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* The features' slope kinks, sorted, equal positions merged. */
+static bd_status list_kinks(bd_road *road, bd_error *err) {
+  size_t n = 0;
+  for (size_t i = 0; i < road->n_features; i++)
+    n += road->features[i].kind == BD_ROAD_BUMP || road->features[i].kind == BD_ROAD_RAMP ? 2 : 0;
+  if (n == 0) return BD_OK;
+  road->kinks = malloc(n * sizeof *road->kinks);
+  if (!road->kinks)
+    return bd_error_set(err, BD_ERR_NOMEM, "bd_road_build", "cannot allocate %zu kinks", n);
+  n = 0;
+  for (size_t i = 0; i < road->n_features; i++) {
+    const bd_road_feature *f = &road->features[i];
+    if (f->kind == BD_ROAD_BUMP) {
+      road->kinks[n++] = f->position;
+      road->kinks[n++] = f->position + f->length;
+    } else if (f->kind == BD_ROAD_RAMP) {
+      road->kinks[n++] = f->position - f->length;
+      road->kinks[n++] = f->position;
+    }
+  }
+  qsort(road->kinks, n, sizeof *road->kinks, cmp_double);
+  size_t m = 1;
+  for (size_t i = 1; i < n; i++)
+    if (road->kinks[i] != road->kinks[m - 1]) road->kinks[m++] = road->kinks[i];
+  road->n_kinks = m;
+  return BD_OK;
+}
+
 bd_status bd_road_build(const bd_road_params *p, size_t profile_index, bd_road **out,
                         bd_error *err) {
   if (!p || !out)
@@ -480,6 +538,7 @@ bd_status bd_road_build(const bd_road_params *p, size_t profile_index, bd_road *
   if (s == BD_OK && p->n_measured > 0) add_measured(road, p);
   if (s == BD_OK) s = apply_filter(road, p->tyre_patch, err);
   if (s == BD_OK) s = tabulate_slope(road, err);
+  if (s == BD_OK) s = list_kinks(road, err);
   if (s) {
     bd_road_free(road);
     return s;
@@ -493,6 +552,7 @@ void bd_road_free(bd_road *road) {
   free(road->slope);
   free(road->r);
   free(road->features);
+  free(road->kinks);
   free(road);
 }
 
@@ -572,4 +632,39 @@ void bd_road_eval(const bd_road *road, double x, double *elevation, double *slop
   if (road->n_features) add_features(road, x, &r, &s);
   *elevation = r;
   *slope = s;
+}
+
+const double *bd_road_kinks(const bd_road *road, size_t *n) {
+  if (n) *n = road ? road->n_kinks : 0;
+  return road && road->n_kinks ? road->kinks : NULL;
+}
+
+int bd_road_next_kink(const bd_road *road, double x, int dir, double *xk) {
+  if (!road || road->n_kinks == 0 || dir == 0) return 0;
+  /* lo: the first kink > x (dir > 0), or one past the last kink < x */
+  size_t lo = 0, hi = road->n_kinks;
+  while (lo < hi) {
+    const size_t mid = lo + (hi - lo) / 2;
+    if (dir > 0 ? road->kinks[mid] <= x : road->kinks[mid] < x) lo = mid + 1;
+    else hi = mid;
+  }
+  if (dir > 0) {
+    if (lo == road->n_kinks) return 0;
+    *xk = road->kinks[lo];
+  } else {
+    if (lo == 0) return 0;
+    *xk = road->kinks[lo - 1];
+  }
+  return 1;
+}
+
+double bd_road_slope_ahead(const bd_road *road, double x, int dir) {
+  size_t j;
+  double t;
+  if (!road || !locate(road, x, &j, &t)) return 0.0;
+  if (dir < 0 && t == 0.0 && j > 0) j--; /* on a node, travelling -x: the cell before it */
+  double s = cell_slope(road, j);
+  for (size_t i = 0; i < road->n_features; i++)
+    s += feature_slope_ahead(&road->features[i], x, dir);
+  return s;
 }

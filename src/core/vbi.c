@@ -21,6 +21,7 @@
 #include "bridgedyn/vbi.h"
 
 #include "vbi_internal.h"
+#include "vbi_kinematics.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -304,6 +305,12 @@ static bd_status ws_alloc(ws_t *w, size_t nmax) {
   return BD_OK;
 }
 
+/* The maximum force of contact c: on the bridge (anywhere on rigid ground). */
+static void record_force(const ws_t *w, size_t c, bd_vbi_result *out) {
+  const contact_t *C = &w->con[c];
+  if ((!has_bridge(w) || on_bridge(w, C->x)) && C->F > out->max_force[c]) out->max_force[c] = C->F;
+}
+
 void bd_vbi_sink_accept(ws_t *w, bd_vbi_sink *s, double t) {
   for (size_t l = 0; l < w->n_live; l++) { /* a detached vehicle's entries stay, off the bridge */
     size_t c = w->live[l];
@@ -318,7 +325,7 @@ void bd_vbi_sink_accept(ws_t *w, bd_vbi_sink *s, double t) {
       }
       w->g_hist[c] = wc - C->r;
     }
-    if ((!has_bridge(w) || on_bridge(w, C->x)) && C->F > s->out->max_force[c]) s->out->max_force[c] = C->F;
+    record_force(w, c, s->out);
   }
   for (size_t k = 0; k < w->nveh; k++) {
     w->speed_hist[k] = w->veh[k].v;
@@ -527,6 +534,57 @@ static bd_status chatter_error(const ws_t *w, const bd_vbi_result *out, double t
                               "suspensions");
 }
 
+/* ---- rigid tyres over the road's slope kinks (vbi_kinematics.h) ---- */
+
+typedef struct {
+  int on;                            /* a contact stops at kinks (else nothing is done) */
+  double done[BD_VBI_MAX_CONTACTS];  /* per contact: the last kink treated [m] */
+} kinks_t;
+
+static void kinks_setup(const ws_t *w, kinks_t *K) {
+  K->on = 0;
+  for (size_t c = 0; c < w->ncont; c++) {
+    K->done[c] = -w->veh[w->con[c].veh].dir * HUGE_VAL;
+    K->on |= bd_vbi_kink_contact(w, c);
+  }
+}
+
+/* The time [s] from t until the first rigid tyre in contact is on its next
+ * kink (HUGE_VAL: none). */
+static double kinks_next(ws_t *w, const kinks_t *K, double t) {
+  double tk = HUGE_VAL, xk;
+  for (size_t l = 0; l < w->n_live; l++) {
+    size_t c = w->live[l];
+    if (!w->con[c].contact || !bd_vbi_kink_contact(w, c)) continue;
+    if (bd_vbi_kink_pending(w, c, K->done[c], &xk)) tk = fmin(tk, bd_vbi_kink_time(w, c, t, xk));
+  }
+  return tk;
+}
+
+/* After a step of h [s] that ends on a kink: every rigid tyre on its next
+ * kink (to the step's event tolerance) has its rates projected there with
+ * the slope ahead, and the kink is done (also for a wheel in the air).
+ * Returns how many were done. */
+static size_t kinks_treat(ws_t *w, kinks_t *K, double h, bd_vbi_result *out) {
+  double xk;
+  size_t n = 0;
+  for (size_t l = 0; l < w->n_live; l++) {
+    size_t c = w->live[l];
+    contact_t *C = &w->con[c];
+    if (!bd_vbi_kink_contact(w, c) || !bd_vbi_kink_pending(w, c, K->done[c], &xk)) continue;
+    const vrun_t *R = &w->veh[C->veh];
+    double short_of = R->dir * (xk - C->x); /* > 0: still before it */
+    if (short_of > 1e-9 * (1.0 + fabs(xk)) + R->v * w->p->event_tolerance * h) continue;
+    K->done[c] = xk;
+    n++;
+    if (!C->contact) continue;
+    int dir = R->dir > 0.0 ? 1 : -1;
+    bd_vbi_kink_rates(w, c, bd_road_slope_ahead(w->road, short_of > 0.0 ? xk : C->x, dir));
+    for (size_t q = R->c0; q < R->c0 + R->nc; q++) record_force(w, q, out); /* the force after it */
+  }
+  return n;
+}
+
 /* The time loop: the approach with the vehicle step (landing on the bridge
  * entry), then the bridge step until every vehicle has left plus the free
  * vibration window.  *t_end receives the last time. */
@@ -553,6 +611,8 @@ static bd_status time_loop(ws_t *w, bd_vbi_sink *sink, double dt, double dt_app,
                         "axle leaves), more than the solver's cap of %zu: raise the speed or "
                         "analysis.dt, or lower the vehicle frequencies",
                         t_need / dt, dt, t_need, max_steps);
+  kinks_t K;
+  kinks_setup(w, &K);
   bd_vbi_sink_accept(w, sink, t);
   while (st == BD_OK) {
     int all_done = 1;
@@ -582,7 +642,18 @@ static bd_status time_loop(ws_t *w, bd_vbi_sink *sink, double dt, double dt_app,
       st = bd_vbi_multirate_schedule(w, t, h, out, err);
       if (st) break;
     }
+    int kink = 0; /* the step ends on a kink under a rigid tyre */
+    if (K.on) {
+      double tk = kinks_next(w, &K, t);
+      if (tk <= w->p->event_tolerance * h && kinks_treat(w, &K, h, out) > 0)
+        continue; /* it was on one now */
+      if (tk <= h * (1.0 + 1e-9)) { /* within rounding of the step's end: that end */
+        h = fmin(h, tk);
+        kink = 1;
+      }
+    }
     st = bd_vbi_step_advance(w, &t, h, out, sink, err);
+    if (st == BD_OK && kink) kinks_treat(w, &K, h, out);
     if (st == BD_OK && out->n_contact_loss > BD_VBI_MAX_LOSSES_PER_CONTACT * w->ncont)
       st = chatter_error(w, out, t, err);
     if (st == BD_OK && out->steps > max_steps)

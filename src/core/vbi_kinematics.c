@@ -85,3 +85,39 @@ int bd_vbi_any_contact_on_bridge(const ws_t *w) {
     if (on_bridge(w, w->con[c].x1)) return 1;
   return 0;
 }
+
+int bd_vbi_kink_contact(const ws_t *w, size_t c) {
+  const contact_t *C = &w->con[c];
+  size_t n = 0;
+  bd_road_kinks(w->road, &n);
+  return n > 0 && C->dof != NONE && C->rigid && w->Mv[C->dof - w->nm] <= 0.0;
+}
+
+int bd_vbi_kink_pending(const ws_t *w, size_t c, double done, double *xk) {
+  const contact_t *C = &w->con[c];
+  const double dir = w->veh[C->veh].dir;
+  double ref = C->x - dir * 1e-9 * (1.0 + fabs(C->x)); /* rounding behind it */
+  if (dir * (done - ref) > 0.0) ref = done;
+  return bd_road_next_kink(w->road, ref, dir > 0.0 ? 1 : -1, xk);
+}
+
+double bd_vbi_kink_time(ws_t *w, size_t c, double t, double xk) {
+  const contact_t *C = &w->con[c];
+  vrun_t *R = &w->veh[C->veh];
+  const double d = R->dir * (xk - C->x);
+  if (d <= 0.0) return 0.0;
+  if (R->stopped || !(R->v > 0.0)) return HUGE_VAL;
+  double h = d / R->v;
+  if (!R->in->braking) return h;
+  /* braking: Newton on the travelled distance, the trial kinematics as the
+   * step will take them (their trial fields are rewritten by the step) */
+  for (int it = 0; it < 20; it++) {
+    bd_vbi_kinematics_trial(w, t, h);
+    if (R->stopped1 || !(R->v1 > 0.0)) return HUGE_VAL;
+    double f = R->dir * (R->x1 - R->x) - d;
+    if (fabs(f) <= 1e-12 * (1.0 + d)) return h;
+    h -= f / R->v1;
+    if (!(h > 0.0)) return HUGE_VAL;
+  }
+  return h;
+}

@@ -35,4 +35,38 @@ void bd_vbi_contacts_trial(ws_t *w);
 /* 1 when a contact is on the bridge at the trial position. */
 int bd_vbi_any_contact_on_bridge(const ws_t *w);
 
+/* ---- slope kinks of the road under rigid tyres (vbi.c's time loop) ----
+ * A rigid tyre's massless axle follows the road: the trapezoidal rule turns
+ * a jump J of its ground rate inside a step (a feature's slope kink, at
+ * fraction theta of the step) into a velocity error (1 - 2 theta) J that
+ * flips sign every step and never decays, and the suspension damper into a
+ * force zigzag.  The step therefore ends on such a kink and the rates are
+ * projected there (bd_vbi_kink_rates).  The kinks are the features' ones
+ * (bd_road_kinks): the tabulated random or measured part has one at every
+ * cell, too many to stop at, and is left to the rule as it is (its slope
+ * jumps are small and of random sign). */
+
+/* 1 when contact c stops the step at the road's feature kinks: a rigid tyre
+ * under a massless axle on a road with kinks. */
+int bd_vbi_kink_contact(const ws_t *w, size_t c);
+
+/* The first kink [m] ahead of contact c (from its accepted position; one
+ * within rounding behind it counts) beyond done [m], the last one treated:
+ * 1 and *xk, or 0. */
+int bd_vbi_kink_pending(const ws_t *w, size_t c, double done, double *xk);
+
+/* Time [s] from the accepted state at t [s] until contact c is at xk [m]
+ * (0 when it is there or past it; HUGE_VAL when its vehicle stops first or
+ * does not move). */
+double bd_vbi_kink_time(ws_t *w, size_t c, double t, double xk);
+
+/* vbi_step.c: rigid tyre c (in contact, axle massless) at a kink of the road
+ * at the accepted state: the axle's rates projected onto its constraint with
+ * the slope [-] ahead of the kink (as at a landing), the suspension damper's
+ * force change taken by the vehicle's massive DOFs (accelerations, the
+ * joints held) and by the tyres to the bridge (accelerations, tyre forces
+ * and their event functions).  Nothing where a stuck slider ties the axle to
+ * its body. */
+void bd_vbi_kink_rates(ws_t *w, size_t c, double slope);
+
 #endif

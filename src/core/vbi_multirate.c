@@ -57,7 +57,9 @@ void bd_vbi_multirate_free(bd_vbi_multirate *mr) {
  * rates projected): how its bounces go depends on the step, measured 5 % on
  * a DAF of the rigid sprung masses of test_vbi_exact.c at the vehicle step,
  * so such a vehicle stays on the common clock, as a braking one (its speed
- * and stop belong to the common clock). */
+ * and stop belong to the common clock).  The steps ending on the road's
+ * slope kinks under a rigid tyre (vbi.c) are therefore the common clock's
+ * only. */
 static int has_rigid_tyre(const bd_vehicle *v) {
   for (size_t j = 0; j < v->n_axles; j++)
     if (v->tyre[j].rigid) return 1;

@@ -376,9 +376,10 @@ static void project_rates(ws_t *w, const double *g, double rate) {
     }
 }
 
-/* The constraint vector of a rigid tyre at its accepted position and the
- * rate of its ground, or of a friction slider. */
-static void lock_rates_contact(ws_t *w, size_t c) {
+/* The constraint vector g (into w->tmp) of rigid tyre c at its accepted
+ * position and the rate of its ground there, the road's slope under it
+ * being slope [-]. */
+static double tyre_constraint(ws_t *w, size_t c, double slope) {
   contact_t *C = &w->con[c];
   double *g = w->tmp, *ph = w->scratch, *dp = w->scratch + w->nm, rate = 0.0;
   for (size_t i = 0; i < w->n; i++) g[i] = 0.0;
@@ -391,8 +392,54 @@ static void lock_rates_contact(ws_t *w, size_t c) {
       rate += vc * dp[i] * w->u[i]; /* convective ground rate */
     }
   }
-  rate -= contact_speed(w, C) * road_s(w, C->x);
-  project_rates(w, g, rate);
+  return rate - contact_speed(w, C) * slope;
+}
+
+/* The rates of a rigid tyre that lands, or of a friction slider that locks,
+ * projected onto its constraint. */
+static void lock_rates_contact(ws_t *w, size_t c) {
+  double rate = tyre_constraint(w, c, road_s(w, w->con[c].x));
+  project_rates(w, w->tmp, rate);
+}
+
+/* The tyre force change dF [N] of rigid tyre cc (in contact, its axle DOF
+ * massless) passed on to the bridge: the massless axle stays in equilibrium,
+ * so a change of the suspension's force on it goes through the tyre. */
+static void tyre_passes(ws_t *w, size_t cc, double dF) {
+  contact_t *C = &w->con[cc];
+  C->F += dF;
+  C->g0 = C->F;
+  if (!w->active || !on_bridge(w, C->x)) return;
+  double *ph = w->scratch, *dp = w->scratch + w->nm;
+  bd_vbi_contact_modes(w, C, C->x, ph, dp);
+  for (size_t i = 0; i < w->nm; i++) w->a[i] += ph[i] * dF; /* unit modal masses */
+}
+
+void bd_vbi_kink_rates(ws_t *w, size_t c, double slope) {
+  contact_t *C = &w->con[c];
+  size_t j = C->dof, k = C->veh;
+  for (size_t l = 0; l < w->n_live_fr; l++) { /* a stuck slider ties the body to the axle */
+    const friction_t *F = &w->fr[w->live_fr[l]];
+    if (F->state == 0 && (F->dof_a == j || F->dof_z == j)) return;
+  }
+  double rate = tyre_constraint(w, c, slope), gv = -rate;
+  for (size_t i = 0; i < w->n; i++) gv += w->tmp[i] * w->v[i];
+  const double dv = -gv; /* the axle's velocity change (g[j] = 1) */
+  size_t i0 = w->veh[k].dof0, i1 = vehicle_dof_end(w, k);
+  /* the damper force change -C dv: a massive DOF takes it (M da), a massless
+   * axle held by its tyre passes it on.  A joint needs nothing: the part of
+   * da along its constraint rows is what the next step's multiplier takes
+   * (the step's u1 is the same with or without it) */
+  for (size_t i = i0; i < i1; i++) {
+    double df = -w->Cv[(i - w->nm) * w->nv + (j - w->nm)] * dv, m = w->Mv[i - w->nm];
+    if (m > 0.0) {
+      w->a[i] += df / m;
+      continue;
+    }
+    for (size_t cc = w->veh[k].c0; df != 0.0 && cc < w->veh[k].c0 + w->veh[k].nc; cc++)
+      if (w->con[cc].dof == i && w->con[cc].rigid && w->con[cc].contact) tyre_passes(w, cc, df);
+  }
+  project_rates(w, w->tmp, rate); /* g (w->tmp) is intact; the axle's a after the bridge's */
 }
 
 static void lock_rates_friction(ws_t *w, const friction_t *F) {
