@@ -340,7 +340,7 @@ static void coupling_row(const contact_t *C, const double *x, const double *y,
  * A_vF), the bridge terms of the vehicle rhs and the rhs of the force rows. */
 static size_t couple(ws_t *w, const bd_sdof_coef *cf, double h) {
   size_t nm = w->nm, m = 0;
-  nm_coef k = newmark(h);
+  nm_coef k = bd_vbi_newmark(w, h);
   for (size_t l = 0; l < w->n_live; l++) {
     size_t c = w->live[l];
     const contact_t *C = &w->con[c];

@@ -179,6 +179,9 @@ typedef struct {
   size_t n_live, live[BD_VBI_MAX_CONTACTS];
   size_t n_live_fr, live_fr[BD_VBI_MAX_CONTACTS];
   int lean;                  /* the model takes the lean approach step (vbi_lean.c) */
+  int nm_set;                /* nm_h and nm_a hold a step (bd_vbi_newmark) */
+  double nm_h;               /* that step [s] */
+  double nm_a[4];            /* its Newmark coefficients a0 .. a3 */
   size_t n_lean;             /* steps it took (tests/test_vbi_lean.c) */
 } ws_t;
 
@@ -293,6 +296,19 @@ typedef struct {
 
 static inline nm_coef newmark(double h) {
   nm_coef c = {4.0 / (h * h), 2.0 / h, 4.0 / h, 1.0};
+  return c;
+}
+
+/* The same for the step h of workspace w, kept for the last h (a step asks
+ * for them three times or more: three divisions each). */
+static inline nm_coef bd_vbi_newmark(ws_t *w, double h) {
+  if (!(w->nm_set && h == w->nm_h)) {
+    nm_coef c = newmark(h);
+    w->nm_a[0] = c.a0, w->nm_a[1] = c.a1, w->nm_a[2] = c.a2, w->nm_a[3] = c.a3;
+    w->nm_h = h;
+    w->nm_set = 1;
+  }
+  nm_coef c = {w->nm_a[0], w->nm_a[1], w->nm_a[2], w->nm_a[3]};
   return c;
 }
 

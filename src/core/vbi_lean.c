@@ -98,7 +98,7 @@ int bd_vbi_lean_step(ws_t *w, double *t, double h, bd_vbi_result *out, bd_vbi_si
   w->h_trial = h;
   w->t_trial0 = *t;
   if (!lean_kinematics(w, h)) return 0;
-  nm_coef k = newmark(h);
+  nm_coef k = bd_vbi_newmark(w, h);
   memset(w->bd, 0, w->nloc * sizeof(double));
   bd_vbi_rhs_vehicles(w, k, w->tmp);
   if (!lean_contacts(w, w->tmp) || !lean_solve(w, h) || !lean_forces(w)) return 0;

@@ -105,7 +105,7 @@ static void wb_apply(const ws_t *w, const double *x, double *out) {
 /* Build the bridge data and the Schur complement into w->Ad (nr x nr,
  * holding A_vv on entry). */
 int bd_vbi_schur_factor(ws_t *w, double h) {
-  nm_coef k = newmark(h);
+  nm_coef k = bd_vbi_newmark(w, h);
   size_t nm = w->nm, m = 0, me = 0;
   for (size_t i = 0; i < nm; i++)
     w->sc_d[i] = k.a0 + k.a1 * 2.0 * w->zeta[i] * w->omega[i] + w->omega[i] * w->omega[i];

@@ -67,7 +67,7 @@ static void con_entry(ws_t *w, size_t row, size_t g, double val) {
 }
 
 void bd_vbi_assemble_matrix(ws_t *w, double h) {
-  nm_coef k = newmark(h);
+  nm_coef k = bd_vbi_newmark(w, h);
   size_t nfree = w->n - (w->active ? 0 : w->nm);
   /* constraint list */
   size_t nc = 0;
@@ -150,7 +150,7 @@ void bd_vbi_rhs_vehicles(ws_t *w, nm_coef k, double *y) {
 }
 
 void bd_vbi_assemble_rhs(ws_t *w, double t1, double h) {
-  nm_coef k = newmark(h);
+  nm_coef k = bd_vbi_newmark(w, h);
   memset(w->bd, 0, w->nloc * sizeof(double));
   double *y = w->tmp; /* a1 u0 + v0 (the bridge part only while it is active) */
   for (size_t i = 0; w->active && i < w->nm; i++) y[i] = k.a1 * w->u[i] + w->v[i];
@@ -249,15 +249,33 @@ static bd_status solve(ws_t *w, double t1, double h, bd_error *err) {
   return BD_OK;
 }
 
+/* One DOF's Newmark rates from du = u1 - u0; returns u1 - u1 (0, or NaN when
+ * u1 is not finite: the check without a branch). */
+static inline double rates_one(nm_coef k, const double *restrict u1, const double *restrict u,
+                               const double *restrict v, const double *restrict a,
+                               double *restrict v1, double *restrict a1, size_t i) {
+  double du = u1[i] - u[i];
+  v1[i] = k.a1 * du - v[i];
+  a1[i] = k.a0 * du - k.a2 * v[i] - k.a3 * a[i];
+  return u1[i] - u1[i];
+}
+
+/* Two DOFs per iteration on arrays that do not alias (the state's six are
+ * distinct): the compiler packs each pair into one SIMD register, whose
+ * lanes do the scalar operations (the same values); the finite check of
+ * every u1 is one sum tested after the loop. */
 int bd_vbi_newmark_rates(ws_t *w, double h, size_t i0, size_t i1) {
-  nm_coef k = newmark(h);
-  for (size_t i = i0; i < i1; i++) {
-    double du = w->u1[i] - w->u[i];
-    w->v1[i] = k.a1 * du - w->v[i];
-    w->a1[i] = k.a0 * du - k.a2 * w->v[i] - k.a3 * w->a[i];
-    if (!isfinite(w->u1[i])) return 1;
+  nm_coef k = bd_vbi_newmark(w, h);
+  const double *restrict u1 = w->u1, *restrict u = w->u, *restrict v = w->v, *restrict a = w->a;
+  double *restrict v1 = w->v1, *restrict a1 = w->a1;
+  double chk0 = 0.0, chk1 = 0.0;
+  size_t i = i0;
+  for (; i + 2 <= i1; i += 2) {
+    chk0 += rates_one(k, u1, u, v, a, v1, a1, i);
+    chk1 += rates_one(k, u1, u, v, a, v1, a1, i + 1);
   }
-  return 0;
+  if (i < i1) chk0 += rates_one(k, u1, u, v, a, v1, a1, i);
+  return !(chk0 + chk1 == 0.0);
 }
 
 /* B_dot(u1), B_dot(v1) and the bridge slope term -sum vc phi'_i u1_i of
