@@ -134,18 +134,29 @@ static double fr_delta(const friction_t *F, const double *x) {
 
 static void rhs_add(ws_t *w, size_t g, double val) { w->bd[loc(w, g)] += val; }
 
+/* DOF i of a vehicle block: y = a1 u + v and M (a0 u + a2 v + a3 a) into m
+ * (the arrays from the block's first DOF). */
+static inline void rhs_dof(nm_coef k, const double *restrict u, const double *restrict v,
+                           const double *restrict a, const double *restrict M,
+                           double *restrict y, double *restrict m, size_t i) {
+  y[i] = k.a1 * u[i] + v[i];
+  m[i] = M[i] * (k.a0 * u[i] + k.a2 * v[i] + k.a3 * a[i]);
+}
+
 void bd_vbi_rhs_vehicles(ws_t *w, nm_coef k, double *y) {
   size_t off = w->active ? 0 : w->nm; /* local row of global DOF g: g - off (loc) */
   for (size_t q = 0; q < w->nveh; q++) { /* C is block diagonal by vehicle */
     if (w->veh[q].detached) continue; /* on its own clock: held */
-    size_t j0 = w->veh[q].dof0, j1 = vehicle_dof_end(w, q);
-    double *mv = w->tmp2 + (j0 - w->nm); /* M (a0 u + a2 v + a3 a) + C y, this vehicle */
-    for (size_t gi = j0; gi < j1; gi++) {
-      y[gi] = k.a1 * w->u[gi] + w->v[gi];
-      mv[gi - j0] = w->Mv[gi - w->nm] * (k.a0 * w->u[gi] + k.a2 * w->v[gi] + k.a3 * w->a[gi]);
+    size_t j0 = w->veh[q].dof0, n = vehicle_dof_end(w, q) - j0, i = 0;
+    const double *u = w->u + j0, *v = w->v + j0, *a = w->a + j0, *M = w->Mv + (j0 - w->nm);
+    double *yq = y + j0, *mv = w->tmp2 + (j0 - w->nm); /* M (a0 u + a2 v + a3 a) + C y */
+    for (; i + 2 <= n; i += 2) { /* two DOFs per iteration: one SIMD pair */
+      rhs_dof(k, u, v, a, M, yq, mv, i);
+      rhs_dof(k, u, v, a, M, yq, mv, i + 1);
     }
-    bd_cols_dot_add(w->Cvt + (j0 - w->nm) * (w->nv + 1), w->nv, y + j0, j1 - j0, j1 - j0, mv);
-    for (size_t gi = j0; gi < j1; gi++) w->bd[gi - off] += mv[gi - j0];
+    if (i < n) rhs_dof(k, u, v, a, M, yq, mv, i);
+    bd_cols_dot_add(w->Cvt + (j0 - w->nm) * (w->nv + 1), w->nv, yq, n, n, mv);
+    for (size_t gi = 0; gi < n; gi++) w->bd[j0 + gi - off] += mv[gi];
   }
 }
 
