@@ -32,9 +32,52 @@
 /* ------------------------------------------------------------------ */
 /* time step                                                           */
 
+/* The front axle's start position [m] of each vehicle into x0[n]: start_x,
+ * else headway behind the vehicle before, else the approach's start (its
+ * length before the entry end; the entry end itself on rigid ground). */
+static void start_positions(const bd_vbi_vehicle *veh, size_t n, const bd_vbi_params *p,
+                            int with_road, double L, double *x0) {
+  for (size_t k = 0; k < n; k++) {
+    int dir = veh[k].direction;
+    x0[k] = veh[k].start_x;
+    if (isnan(x0[k]) && k > 0 && veh[k].headway > 0.0) {
+      x0[k] = x0[k - 1] - dir * veh[k].headway;
+    } else if (isnan(x0[k])) {
+      x0[k] = with_road ? -p->approach_length : 0.0;
+      if (dir < 0) x0[k] = L + (with_road ? p->approach_length : 0.0);
+    }
+  }
+}
+
+/* The accumulated phase error [rad] of an initial bounce that the step
+ * allows.  The trapezoidal rule lengthens a period by (w h)^2 / 12, so a
+ * bounce at w drifts by w t (w h)^2 / 12 over a run of t: h <= sqrt(12 eps /
+ * (t w^3)).  At the vehicle step (0.05 of its period) the 30 m approach of
+ * humar1993-bump without its bump drifted 0.15 rad and its moment DAF was
+ * 0.96 % low; 0.01 rad leaves 0.06 %. */
+#define BD_VBI_BOUNCE_PHASE 0.01
+
+/* The step [s] that holds every initial bounce within BD_VBI_BOUNCE_PHASE
+ * until its vehicle has left the bridge (HUGE_VAL: no initial bounce).  Only
+ * these runs take it: a bounce not prescribed is excited by the road and the
+ * bridge, whose own rules resolve it. */
+static double bounce_rule(const bd_vbi_bridge *br, const bd_vbi_vehicle *veh, size_t n,
+                          const bd_vbi_params *p, int with_road) {
+  double dt = HUGE_VAL, L, x0[BD_VBI_MAX_VEHICLES];
+  bd_vbi_bridge_info(br, &L, NULL, NULL, NULL);
+  start_positions(veh, n, p, with_road, L, x0);
+  for (size_t k = 0; k < n; k++) {
+    double w = bd_vehicle_bounce_omega(&veh[k].vehicle, 0), S = bd_vehicle_length(&veh[k].vehicle);
+    double dist = veh[k].direction < 0 ? x0[k] + S : L - x0[k] + S;
+    if (veh[k].initial_bounce == 0.0 || !(w > 0.0) || !(dist > 0.0)) continue;
+    dt = fmin(dt, sqrt(12.0 * BD_VBI_BOUNCE_PHASE / (dist / veh[k].speed * w * w * w)));
+  }
+  return dt;
+}
+
 static double vehicle_rule(const bd_vbi_bridge *br, const bd_vbi_vehicle *veh, size_t n,
                            const bd_vbi_params *p, int with_road) {
-  double dt = HUGE_VAL;
+  double dt = bounce_rule(br, veh, n, p, with_road);
   for (size_t k = 0; k < n; k++) {
     double w = bd_vehicle_max_omega(&veh[k].vehicle);
     for (size_t b = 0; bd_vbi_vehicle_rolls(br, &veh[k]) && b < veh[k].vehicle.n_bodies; b++)
@@ -453,18 +496,14 @@ bd_status bd_vbi_ws_setup(ws_t *w, const bd_vbi_bridge *br, const bd_road *road,
   for (size_t i = 0; i < w->nm; i++) bd_vbi_bridge_mode(br, i, &w->omega[i], &w->zeta[i]);
   size_t dof = w->nm, c0 = 0;
   char where[64];
+  double xs[BD_VBI_MAX_VEHICLES];
+  start_positions(veh, n, p, road != NULL, w->L, xs);
   for (size_t k = 0; k < n; k++) {
     bd_status st = setup_vehicle(w, k, &veh[k], dof, c0, roll[k], err);
     if (st) return st;
     vrun_t *R = &w->veh[k];
     int dir = veh[k].direction;
-    double x0 = veh[k].start_x;
-    if (isnan(x0) && k > 0 && veh[k].headway > 0.0) {
-      x0 = w->veh[k - 1].x_start - dir * veh[k].headway;
-    } else if (isnan(x0)) {
-      x0 = road ? -p->approach_length : 0.0;
-      if (dir < 0) x0 = w->L + (road ? p->approach_length : 0.0);
-    }
+    double x0 = xs[k];
     snprintf(where, sizeof where, "vbi.vehicles[%zu].start_x", k);
     if (has_bridge(w) && (dir > 0 ? x0 > 0.0 : x0 < w->L))
       return bd_error_set(err, BD_ERR_INPUT, where,
