@@ -1,8 +1,9 @@
-/* test_vbi_lean.c - the lean approach step (vbi_lean.c) leaves the state
+/* test_vbi_lean.c - the lean step (vbi_lean.c) leaves the state
  * bit for bit where the general step (bd_vbi_step_advance without it) does.
  *
  * Two workspaces of the same crossing, one with the lean step and one
- * without (w->lean = 0), are stepped side by side over the approach: the
+ * without (w->lean = 0), are stepped side by side over the approach, the
+ * bridge and off it: the
  * library's 5-axle 40 t truck on a class-B road with a bump that throws the
  * wheels off the road (contact losses and landings: the steps with an
  * event, which the lean step hands to the general one).  After every step
@@ -61,7 +62,8 @@ static bd_road *bumpy_road(void) {
   return road;
 }
 
-/* Steps both workspaces of vehicle v over the approach at h; returns the
+/* Steps both workspaces of vehicle v over the approach, the bridge (loaded
+ * at the first step end past the entry) and off it at h; returns the
  * steps taken (0 on a failure), the lean path's count in *n_lean, the
  * contact losses in *losses. */
 static size_t side_by_side(const bridge_t *b, const bd_road *road, const bd_vbi_vehicle *v,
@@ -82,14 +84,20 @@ static size_t side_by_side(const bridge_t *b, const bd_road *road, const bd_vbi_
   B.lean = 0;
   bd_vbi_sink sa = {NULL, NULL, NULL, &ra, 0, NULL}, sb = {NULL, NULL, NULL, &rb, 0, NULL};
   double ta = 0.0, tb = 0.0;
-  size_t n = 0, bad = 0;
-  while (A.veh[0].x + A.veh[0].v * h < -0.5 && n < 100000) { /* the approach only */
+  size_t n = 0, bad = 0, n_bridge = 0, n_bridge_lean = 0, lean0 = 0;
+  while (!bd_vbi_vehicle_done(&A, 0) && n < 100000) { /* the approach, the bridge, off it */
+    if (!A.active && bd_vbi_entry_distance(&A, 0) <= 0.0) { /* as the time loop does */
+      A.active = B.active = 1;
+      A.factor_valid = B.factor_valid = 0;
+    }
     if (bd_vbi_step_advance(&A, &ta, h, &ra, &sa, &err) ||
         bd_vbi_step_advance(&B, &tb, h, &rb, &sb, &err)) {
       printf("FAIL: step: %s\n", err.message);
       break;
     }
     n++;
+    if (A.active) n_bridge++, n_bridge_lean += A.n_lean - lean0;
+    lean0 = A.n_lean;
     if (!same_state(&A, &B, ta, tb) || ra.steps != rb.steps || ra.event_cuts != rb.event_cuts ||
         ra.n_contact_loss != rb.n_contact_loss) {
       if (bad++ == 0) printf("  first difference after step %zu (t = %.6f s)\n", n, ta);
@@ -97,6 +105,8 @@ static size_t side_by_side(const bridge_t *b, const bd_road *road, const bd_vbi_
   }
   bd_test(bad == 0, "lean and general step: the same state after each of %zu steps (%zu differ)",
           n, bad);
+  bd_test(A.active && n_bridge > 0 && n_bridge_lean > n_bridge / 2,
+          "the loaded bridge: %zu of its %zu steps lean", n_bridge_lean, n_bridge);
   *n_lean = A.n_lean;
   *losses = ra.n_contact_loss;
   bd_test(B.n_lean == 0, "the reference workspace took no lean step (%zu)", B.n_lean);
@@ -114,7 +124,7 @@ int main(void) {
   v.speed = 90.0 / 3.6;
   size_t n_lean = 0, losses = 0;
   size_t n = side_by_side(&b, road, &v, 0.004, &n_lean, &losses);
-  bd_test(n > 900 && n_lean > n / 2 && n_lean < n,
+  bd_test(n > 1000 && n_lean > n / 2 && n_lean < n,
           "the lean step took most steps, the general one the others (%zu of %zu lean)", n_lean,
           n);
   bd_test(losses > 0, "the bump throws wheels off the road: %zu contact losses (events located "

@@ -118,7 +118,7 @@ typedef struct {
   /* per contact: 1 while its rows of phi and dphi (phz) or of phi0 and
    * dphi0 (phz0) hold zeros only (off the bridge); swapped with them.  The
    * rows of a contact off the bridge are then not cleared again, and the
-   * products with them skipped (B_dot, trial_dots: a sum of zeros) */
+   * products with them skipped (B_dot, bd_vbi_trial_dots: a sum of zeros) */
   unsigned char *phz, *phz0;
   unsigned char phz_buf[2][BD_VBI_MAX_CONTACTS];
   /* linear system */
@@ -318,11 +318,31 @@ static inline nm_coef bd_vbi_newmark(ws_t *w, double h) {
 void bd_vbi_rhs_vehicles(ws_t *w, nm_coef k, double *y);
 void bd_vbi_accept(ws_t *w);
 
-/* vbi_lean.c: the lean approach step.  applies: the model is one the lean
- * step can take (set once, after the initial state); step: takes the step
- * t -> t + h as bd_vbi_step_advance would, bit for bit, and returns 1, or
- * returns 0 with nothing changed but trial values when the general step must
- * take it (the bridge loaded, an event in the step, a vehicle detached). */
+/* B_dot(u1), B_dot(v1) and the bridge slope term -sum vc phi'_i u1_i of
+ * contact c in one pass over its modal rows (each sum in its own order, as
+ * three separate passes would give; vbi_step.c, vbi_lean.c). */
+static inline void bd_vbi_trial_dots(const ws_t *w, size_t c, double vc, double *bu, double *bv,
+                                     double *du) {
+  const contact_t *C = &w->con[c];
+  double su = w->u1[C->dof], sv = w->v1[C->dof], sd = 0.0;
+  if (w->active && !w->phz[c]) {
+    const double *ph = w->phi + c * w->nm, *dph = w->dphi + c * w->nm;
+    for (size_t i = 0; i < w->nm; i++) {
+      su -= ph[i] * w->u1[i];
+      sv -= ph[i] * w->v1[i];
+      sd -= vc * dph[i] * w->u1[i];
+    }
+  }
+  *bu = su;
+  *bv = sv;
+  *du = sd;
+}
+
+/* vbi_lean.c: the lean step.  applies: the model is one the lean step can
+ * take (set once, at set-up); step: takes the step t -> t + h as
+ * bd_vbi_step_advance would, bit for bit, and returns 1, or returns 0 with
+ * nothing changed but trial values when the general step must take it (an
+ * event in the step, a vehicle detached, the factorisation for another h). */
 int bd_vbi_lean_applies(const ws_t *w);
 int bd_vbi_lean_step(ws_t *w, double *t, double h, bd_vbi_result *out, bd_vbi_sink *sink);
 

@@ -1,24 +1,27 @@
-/* vbi_lean.c - the lean approach step: one step of the vehicles on the road
- * before the bridge is loaded, in the common case (the exact modal
- * integrator, every tyre elastic and on the road, no friction slider, no
- * braking, the vehicle block factorised for this step length).
+/* vbi_lean.c - the lean step: one event-free step in the common case (the
+ * exact modal integrator, every tyre elastic and on the road, no friction
+ * slider, no braking, no vehicle on its own clock, the vehicle block
+ * factorised for this step length), on the road before the bridge and on the
+ * loaded bridge.
  *
- * Why a second path: the approach is about two thirds of the steps of a
- * crossing (100 m of road before a 15 m bridge) and its arithmetic is small
- * (one product with each vehicle block's inverse, the tyre terms), so the
- * general step's bookkeeping dominated it: the kinematics, the contact
- * positions, the right-hand side, the trial forces, the event scan and the
- * acceptance each loop over the contacts with the tests for the states that
- * cannot occur here (a constant force, a rigid tyre, a tyre in the air, a
- * slider, a detached vehicle, the bridge rows).  Here the contacts are
- * visited twice (trial, forces) with the general step's operations in the
- * same order on the same state, so the state after the step is bit for bit
- * the one bd_vbi_step_advance leaves.  Whatever this step cannot take
- * (a tyre in tension at the trial end: an event to locate; the bridge
- * loaded; a contact on the bridge) returns 0 before the state is touched
- * (only trial values are written, which the general step writes anew), and
- * bd_vbi_step_advance takes the step.  tests/test_vbi_lean.c compares the
- * two paths on every state the step writes.
+ * Why a second path: the general step (vbi_step.c) dispatches every contact
+ * on states that cannot occur here (a constant force, a rigid tyre, a tyre in
+ * the air, a slider, a detached vehicle) in each of its passes: kinematics,
+ * contact positions, right-hand side, trial forces, the event scan and the
+ * acceptance.  Off the bridge (about two thirds of the steps of a crossing:
+ * 100 m of road before a 15 m span) the arithmetic is small (one product with
+ * each vehicle block's inverse, the tyre terms), so that bookkeeping
+ * dominated; there the contacts are visited twice (trial with the
+ * right-hand side, forces).  On the bridge the step keeps the general
+ * contacts and the exact solve (vbi_exact.c) and drops the event machinery
+ * (about 3 % of a crossing's time).  In both the operations are the general
+ * step's, in the same order on the same state, so the state after the step
+ * is bit for bit the one bd_vbi_step_advance leaves.  Whatever this step
+ * cannot take (a tyre in tension at the trial end: an event to locate; a
+ * contact on the bridge before it is loaded) returns 0 before the state is
+ * touched (only trial values are written, which the general step writes
+ * anew), and bd_vbi_step_advance takes the step.  tests/test_vbi_lean.c
+ * compares the two paths on every state the step writes.
  */
 #include <math.h>
 #include <string.h>
@@ -90,18 +93,52 @@ static int lean_forces(ws_t *w) {
   return 1;
 }
 
+/* The bridge step's trial forces: as lean_forces, with the bridge's motion
+ * under each contact (bd_vbi_trial_dots: its rows are zero off the span). */
+static int lean_bridge_forces(ws_t *w) {
+  for (size_t c = 0; c < w->ncont; c++) {
+    contact_t *C = &w->con[c];
+    double vc = contact_speed(w, C), bu, bv, du;
+    bd_vbi_trial_dots(w, c, vc, &bu, &bv, &du);
+    double D = bu + C->r1;
+    C->D1 = D;
+    C->F1 = tyre_force(C, D, bv + du + vc * C->s1);
+    C->g1 = C->F1;
+    if (C->g1 < 0.0) return 0;
+  }
+  return 1;
+}
+
+/* The trial of a step on the loaded bridge: the general step's contacts
+ * and exact solve, without its event and state dispatch; 0 when a tyre is in
+ * the air or the solve fails (the general step reports it). */
+static int lean_bridge(ws_t *w, double t, double h) {
+  for (size_t c = 0; c < w->ncont; c++)
+    if (!w->con[c].contact) return 0;
+  bd_vbi_contacts_trial(w);
+  bd_error err; /* a failure is the general step's to report */
+  bd_error_init(&err);
+  return bd_vbi_exact_solve(w, t + h, h, &err) == BD_OK && lean_bridge_forces(w);
+}
+
+/* The trial of a step off the bridge (see the file comment). */
+static int lean_road(ws_t *w, double h) {
+  if (w->app) return 0; /* the exact propagator's steps: the general step */
+  nm_coef k = bd_vbi_newmark(w, h);
+  memset(w->bd, 0, w->nloc * sizeof(double));
+  bd_vbi_rhs_vehicles(w, k, w->tmp);
+  return lean_contacts(w, w->tmp) && lean_solve(w, h) && lean_forces(w);
+}
+
 int bd_vbi_lean_step(ws_t *w, double *t, double h, bd_vbi_result *out, bd_vbi_sink *sink) {
   /* the general step's preconditions of one event-free sub-step of h */
-  if (w->active || w->app || !w->factor_valid || w->factor_h != h || w->n_live != w->ncont ||
+  if (!w->factor_valid || w->factor_h != h || w->n_live != w->ncont ||
       !(h > w->p->event_tolerance * h))
     return 0;
   w->h_trial = h;
   w->t_trial0 = *t;
   if (!lean_kinematics(w, h)) return 0;
-  nm_coef k = bd_vbi_newmark(w, h);
-  memset(w->bd, 0, w->nloc * sizeof(double));
-  bd_vbi_rhs_vehicles(w, k, w->tmp);
-  if (!lean_contacts(w, w->tmp) || !lean_solve(w, h) || !lean_forces(w)) return 0;
+  if (!(w->active ? lean_bridge(w, *t, h) : lean_road(w, h))) return 0;
   for (size_t c = 0; c < w->ncont; c++) w->con[c].locked = 0; /* as a step starts */
   bd_vbi_accept(w);
   *t += h;

@@ -289,25 +289,6 @@ int bd_vbi_newmark_rates(ws_t *w, double h, size_t i0, size_t i1) {
   return !(chk0 + chk1 == 0.0);
 }
 
-/* B_dot(u1), B_dot(v1) and the bridge slope term -sum vc phi'_i u1_i of
- * contact c in one pass over its modal rows (each sum in its own order, as
- * three separate passes would give). */
-static void trial_dots(const ws_t *w, size_t c, double vc, double *bu, double *bv, double *du) {
-  const contact_t *C = &w->con[c];
-  double su = w->u1[C->dof], sv = w->v1[C->dof], sd = 0.0;
-  if (w->active && !w->phz[c]) {
-    const double *ph = w->phi + c * w->nm, *dph = w->dphi + c * w->nm;
-    for (size_t i = 0; i < w->nm; i++) {
-      su -= ph[i] * w->u1[i];
-      sv -= ph[i] * w->v1[i];
-      sd -= vc * dph[i] * w->u1[i];
-    }
-  }
-  *bu = su;
-  *bv = sv;
-  *du = sd;
-}
-
 /* Trial forces and event functions. */
 static void trial_forces(ws_t *w) {
   for (size_t l = 0; l < w->n_live; l++) { /* a detached vehicle's are held */
@@ -321,7 +302,7 @@ static void trial_forces(ws_t *w) {
     double vc = contact_speed(w, C);
     int elastic = C->contact && !C->rigid;
     double bu, bv = 0.0, du = 0.0;
-    if (elastic) trial_dots(w, c, vc, &bu, &bv, &du);
+    if (elastic) bd_vbi_trial_dots(w, c, vc, &bu, &bv, &du);
     else bu = B_dot(w, c, w->u1);
     double D = bu + C->r1;
     C->D1 = D;
