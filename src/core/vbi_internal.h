@@ -178,7 +178,7 @@ typedef struct {
    * per-step loops visit these only */
   size_t n_live, live[BD_VBI_MAX_CONTACTS];
   size_t n_live_fr, live_fr[BD_VBI_MAX_CONTACTS];
-  int lean;                  /* the model takes the lean approach step (vbi_lean.c) */
+  int lean;                  /* the model takes the lean step (vbi_lean.c) */
   int nm_set;                /* nm_h and nm_a hold a step (bd_vbi_newmark) */
   double nm_h;               /* that step [s] */
   double nm_a[4];            /* its Newmark coefficients a0 .. a3 */
