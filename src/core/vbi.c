@@ -30,88 +30,6 @@
 #include <string.h>
 
 /* ------------------------------------------------------------------ */
-/* time step                                                           */
-
-/* The front axle's start position [m] of each vehicle into x0[n]: start_x,
- * else headway behind the vehicle before, else the approach's start (its
- * length before the entry end; the entry end itself on rigid ground). */
-static void start_positions(const bd_vbi_vehicle *veh, size_t n, const bd_vbi_params *p,
-                            int with_road, double L, double *x0) {
-  for (size_t k = 0; k < n; k++) {
-    int dir = veh[k].direction;
-    x0[k] = veh[k].start_x;
-    if (isnan(x0[k]) && k > 0 && veh[k].headway > 0.0) {
-      x0[k] = x0[k - 1] - dir * veh[k].headway;
-    } else if (isnan(x0[k])) {
-      x0[k] = with_road ? -p->approach_length : 0.0;
-      if (dir < 0) x0[k] = L + (with_road ? p->approach_length : 0.0);
-    }
-  }
-}
-
-/* The accumulated phase error [rad] of an initial bounce that the step
- * allows.  The trapezoidal rule lengthens a period by (w h)^2 / 12, so a
- * bounce at w drifts by w t (w h)^2 / 12 over a run of t: h <= sqrt(12 eps /
- * (t w^3)).  At the vehicle step (0.05 of its period) the 30 m approach of
- * humar1993-bump without its bump drifted 0.15 rad and its moment DAF was
- * 0.96 % low; 0.01 rad leaves 0.06 %. */
-#define BD_VBI_BOUNCE_PHASE 0.01
-
-/* The step [s] that holds every initial bounce within BD_VBI_BOUNCE_PHASE
- * until its vehicle has left the bridge (HUGE_VAL: no initial bounce).  Only
- * these runs take it: a bounce not prescribed is excited by the road and the
- * bridge, whose own rules resolve it. */
-static double bounce_rule(const bd_vbi_bridge *br, const bd_vbi_vehicle *veh, size_t n,
-                          const bd_vbi_params *p, int with_road) {
-  double dt = HUGE_VAL, L, x0[BD_VBI_MAX_VEHICLES];
-  bd_vbi_bridge_info(br, &L, NULL, NULL, NULL);
-  start_positions(veh, n, p, with_road, L, x0);
-  for (size_t k = 0; k < n; k++) {
-    double w = bd_vehicle_bounce_omega(&veh[k].vehicle, 0), S = bd_vehicle_length(&veh[k].vehicle);
-    double dist = veh[k].direction < 0 ? x0[k] + S : L - x0[k] + S;
-    if (veh[k].initial_bounce == 0.0 || !(w > 0.0) || !(dist > 0.0)) continue;
-    dt = fmin(dt, sqrt(12.0 * BD_VBI_BOUNCE_PHASE / (dist / veh[k].speed * w * w * w)));
-  }
-  return dt;
-}
-
-static double vehicle_rule(const bd_vbi_bridge *br, const bd_vbi_vehicle *veh, size_t n,
-                           const bd_vbi_params *p, int with_road) {
-  double dt = bounce_rule(br, veh, n, p, with_road);
-  for (size_t k = 0; k < n; k++) {
-    double w = bd_vehicle_max_omega(&veh[k].vehicle);
-    for (size_t b = 0; bd_vbi_vehicle_rolls(br, &veh[k]) && b < veh[k].vehicle.n_bodies; b++)
-      w = fmax(w, bd_vehicle_roll_omega(&veh[k].vehicle, b, veh[k].track));
-    if (w > 0.0 && p->vehicle_mode_fraction > 0.0)
-      dt = fmin(dt, p->vehicle_mode_fraction * 2.0 * PI / w);
-    if (with_road && p->road_resolution > 0.0 && veh[k].speed > 0.0)
-      dt = fmin(dt, p->road_resolution / veh[k].speed);
-  }
-  return dt;
-}
-
-static double time_step(const bd_vbi_bridge *br, const bd_vbi_vehicle *veh, size_t n,
-                        const bd_vbi_params *p, int with_road) {
-  if (p->dt > 0.0) return p->dt;
-  double dt = vehicle_rule(br, veh, n, p, with_road);
-  double L, w_first, w_last;
-  size_t nm;
-  bd_vbi_bridge_info(br, &L, &nm, &w_first, &w_last);
-  if (br->beam || br->deck) {
-    double vmax = 0.0;
-    for (size_t k = 0; k < n; k++) vmax = fmax(vmax, veh[k].speed);
-    if (p->steps_per_crossing > 0 && vmax > 0.0)
-      dt = fmin(dt, L / vmax / (double)p->steps_per_crossing);
-    if (p->integrator == BD_VBI_NEWMARK && nm > 0 && p->bridge_mode_fraction > 0.0)
-      dt = fmin(dt, p->bridge_mode_fraction * 2.0 * PI / w_last);
-    if (p->integrator == BD_VBI_EXACT_MODAL && nm > 0 && p->response_mode_fraction > 0.0)
-      dt = fmin(dt, p->response_mode_fraction * 2.0 * PI / w_first);
-  }
-  if (!isfinite(dt)) dt = 1e-3; /* nothing limits it: a documented fallback */
-  return dt;
-}
-
-/* ------------------------------------------------------------------ */
 /* workspace                                                           */
 
 void bd_vbi_ws_free(ws_t *w) {
@@ -497,7 +415,7 @@ bd_status bd_vbi_ws_setup(ws_t *w, const bd_vbi_bridge *br, const bd_road *road,
   size_t dof = w->nm, c0 = 0;
   char where[64];
   double xs[BD_VBI_MAX_VEHICLES];
-  start_positions(veh, n, p, road != NULL, w->L, xs);
+  bd_vbi_start_positions(veh, n, p, road != NULL, w->L, xs);
   for (size_t k = 0; k < n; k++) {
     bd_status st = setup_vehicle(w, k, &veh[k], dof, c0, roll[k], err);
     if (st) return st;
@@ -755,8 +673,8 @@ static bd_status run_once(const bd_vbi_bridge *br, bd_response *resp, const bd_r
   if (!st) st = bd_vbi_step_initial(&w, out, err);
   bd_vbi_sink sink = {resp, hist, ctx, out, 0, NULL};
   if (!st && resp && !is_platoon(veh, n)) st = bd_vbi_static_alloc(br->beam, resp, &sink.stat, err);
-  double dt = time_step(br, veh, n, p, road != NULL);
-  double dt_app = p->dt > 0.0 ? p->dt : fmax(dt, vehicle_rule(br, veh, n, p, road != NULL));
+  double dt = bd_vbi_time_step(br, veh, n, p, road != NULL);
+  double dt_app = p->dt > 0.0 ? p->dt : fmax(dt, bd_vbi_vehicle_rule(br, veh, n, p, road != NULL));
   if (!isfinite(dt_app)) dt_app = dt;
   double t = 0.0;
   if (!st && bd_vbi_approach_applies(&w) && time_to_entry(&w) > 0.0)
@@ -796,7 +714,7 @@ bd_status bd_vbi_run_on(const bd_vbi_bridge *br, bd_response *resp, const bd_roa
   /* the dt/2 run first, so that resp ends up holding the main run */
   bd_vbi_params half = *p;
   half.convergence_check = 0;
-  half.dt = 0.5 * time_step(br, veh, n_veh, p, road != NULL);
+  half.dt = 0.5 * bd_vbi_time_step(br, veh, n_veh, p, road != NULL);
   bd_vbi_result r2;
   st = run_once(br, resp, road, veh, n_veh, &half, NULL, NULL, &r2, err);
   if (st) return st;

@@ -211,6 +211,17 @@ typedef struct bd_vbi_sink {
 } bd_vbi_sink;
 void bd_vbi_sink_accept(ws_t *w, bd_vbi_sink *s, double t);
 
+/* vbi_dt.c: the front axle's start position [m] of each vehicle into x0[n]
+ * (start_x, else headway behind the vehicle before, else the approach's
+ * start; L the bridge length [m]); the vehicle rule [s] (HUGE_VAL: nothing
+ * limits it); the step of a run [s] (analysis.dt when given). */
+void bd_vbi_start_positions(const bd_vbi_vehicle *veh, size_t n, const bd_vbi_params *p,
+                            int with_road, double L, double *x0);
+double bd_vbi_vehicle_rule(const bd_structure *br, const bd_vbi_vehicle *veh, size_t n,
+                           const bd_vbi_params *p, int with_road);
+double bd_vbi_time_step(const bd_structure *br, const bd_vbi_vehicle *veh, size_t n,
+                        const bd_vbi_params *p, int with_road);
+
 /* vbi.c: the workspace of n vehicles veh on bridge br (allocated, the
  * vehicles at their start positions; BD_ERR_INPUT / BD_ERR_NOMEM), and its
  * release (of a zeroed or set-up workspace). */
