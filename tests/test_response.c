@@ -618,6 +618,27 @@ static void test_record_paths(void) {
   bd_modes_free(m);
 }
 
+/* bd_daf_reaction_change: the largest relative change over the supports with a
+ * reaction in both records; -1 when none has one (a free end has none). */
+static void test_reaction_change(void) {
+  bd_daf a, b;
+  memset(&a, 0, sizeof a);
+  memset(&b, 0, sizeof b);
+  a.n_supports = b.n_supports = 3;
+  a.support[0].has_reaction = b.support[0].has_reaction = 1;
+  a.support[0].daf_reaction = 1.20;
+  b.support[0].daf_reaction = 1.25;
+  a.support[1].has_reaction = b.support[1].has_reaction = 1;
+  a.support[1].daf_reaction = 1.10;
+  b.support[1].daf_reaction = 1.10;
+  a.support[2].daf_reaction = 9.0; /* no reaction (a free end): ignored */
+  b.support[2].daf_reaction = 1.0;
+  double c = bd_daf_reaction_change(&a, &b);
+  bd_test(fabs(c - 0.05 / 1.25) < 1e-15, "reaction change: the larger support, %.6f = 0.04", c);
+  a.support[0].has_reaction = a.support[1].has_reaction = 0;
+  bd_test(bd_daf_reaction_change(&a, &b) == -1.0, "no support with a reaction: -1");
+}
+
 int main(void) {
   gsl_set_error_handler_off();
   test_grid();
@@ -627,6 +648,7 @@ int main(void) {
   test_record_paths();
   test_correction_crawl();
   test_convergence_modes();
+  test_reaction_change();
   test_daf_single_force();
   return bd_test_summary();
 }

@@ -334,6 +334,10 @@ static void test_convergence(void) {
             "convergence: DAF change on halving dt = %.2e < 5e-3", res.daf_change);
     bd_test(res.daf_change_deflection < 5e-3, "convergence (deflection DAF): %.2e < 5e-3",
             res.daf_change_deflection);
+    /* the supports' reaction DAFs are checked too (reported, bd_daf_reaction_change) */
+    bd_test(res.daf_change_reaction >= 0.0 && res.daf_change_reaction < 5e-3,
+            "convergence (reaction DAFs, the larger support): %.2e < 5e-3",
+            res.daf_change_reaction);
     /* the order of the scheme itself: test_order (the DAF adds the
      * sampling of its peak, which is not a smooth function of dt) */
   }

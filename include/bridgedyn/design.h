@@ -312,12 +312,15 @@ typedef struct {
   double daf_moment_half_dt;        /* [-] */
   double change_moment;             /* relative change of the moment DAF [-] */
   double change_deflection;         /* [-] */
+  double change_reaction;           /* largest over the supports' reaction DAFs [-]; -1: not
+                                       checked (sim.h) */
   /* the modes check (n against 2n modes at the same speed, sim.h) */
   int modes_checked;
   size_t n_modes, n_modes_check;
   double daf_moment_modes;          /* moment DAF with n_modes_check modes [-] */
   double change_moment_modes;       /* relative change of the moment DAF [-] */
   double change_deflection_modes;   /* [-] */
+  double change_reaction_modes;     /* [-]; -1: not checked */
 } bd_design_convergence;
 
 /* The check of a sweep's summary; critical = the sweep's result at

@@ -72,7 +72,9 @@ typedef struct {
 
 typedef struct {
   char code[40];            /* "axle_force_ratio", "contact_loss", "convergence_dt",
-                               "daf_range", "vehicle_frequency", "vehicle_static" */
+                               "convergence_modes", "convergence_dt_reaction",
+                               "convergence_modes_reaction", "daf_range",
+                               "vehicle_frequency", "vehicle_static" */
   bd_warn_severity severity;
   char subject[64];         /* what it concerns: "simulation", "vehicle 1 axle 2" ... */
   char message[BD_WARN_TEXT]; /* dimensional numbers as SI quantity marks (quantity.h):

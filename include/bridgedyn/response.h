@@ -169,6 +169,12 @@ bd_status bd_response_check_vehicle(const char *fn, const double *force, const d
  * vehicle with static axle loads force[j] at offset[j] (see influence.h)
  * travelling towards +x.  Non-finite or zero static maxima give daf = 0 and
  * BD_ERR_NUMERIC. */
+/* The largest relative change |a - ref| / ref of the supports' reaction
+ * DAFs of two records of the same bridge (the convergence checks: a at the
+ * sweep's step or modes, ref at half the step or twice the modes) over the
+ * supports with a reaction in both [-]; -1 when no support has one. */
+double bd_daf_reaction_change(const bd_daf *a, const bd_daf *ref);
+
 bd_status bd_response_daf(const bd_response *r, const double *force,
                           const double *offset, size_t n_axles, bd_daf *out,
                           bd_error *err);

@@ -48,7 +48,9 @@ void bd_json_stats(bd_jdoc *d, bd_jnode *parent, const char *key, const bd_stats
 
 /* The dt/2 convergence check as object "convergence" of parent: speed, dt,
  * dt_half, daf_moment_half_dt, relative_change_moment,
- * relative_change_deflection, converged (change <= BD_SIM_CONVERGENCE_LIMIT). */
+ * relative_change_deflection, relative_change_reaction (the largest over the
+ * supports, when checked), converged (the moment's change <=
+ * BD_SIM_CONVERGENCE_LIMIT); the same in "modes". */
 void bd_json_convergence(bd_jdoc *d, bd_jnode *parent, const bd_design_convergence *c);
 
 /* Plausibility findings (plausibility.h) as array "warnings" of parent

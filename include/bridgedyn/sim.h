@@ -73,6 +73,8 @@ typedef struct {
   double convergence_daf;     /* moment DAF with dt/2 */
   double convergence_change;  /* relative change of the moment DAF [-] */
   double convergence_change_deflection;
+  double convergence_change_reaction; /* largest over the supports' reaction DAFs [-]; -1:
+                                         not checked (no reaction, or a deck) */
   /* modes check at the critical speed, profile 0: n against 2n modes
    * (capped at BD_MAX_MODES), same solver parameters otherwise */
   int modes_checked;
@@ -80,6 +82,7 @@ typedef struct {
   double modes_daf;                /* moment DAF with modes_n_check modes */
   double modes_change;             /* relative change of the moment DAF [-] */
   double modes_change_deflection;
+  double modes_change_reaction;    /* as convergence_change_reaction */
 } bd_sim_summary;
 
 typedef void (*bd_sim_progress_fn)(void *ctx, size_t done, size_t total);

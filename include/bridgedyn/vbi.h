@@ -282,6 +282,8 @@ typedef struct {
   double daf_half_dt;       /* moment DAF with dt/2 */
   double daf_change;        /* |DAF(dt) - DAF(dt/2)| / DAF(dt/2), moment */
   double daf_change_deflection;
+  double daf_change_reaction; /* the largest over the supports' reaction DAFs
+                                 (bd_daf_reaction_change); -1: no reaction */
 } bd_vbi_result;
 
 /* Index of the first DOF of vehicle k in bd_vbi_state.u, and the layout of

@@ -35,20 +35,28 @@ static void print_table(const bd_model *md, const bd_sim_speed *res, const bd_si
 void cli_print_convergence(const bd_sim_summary *sum) {
   if (sum->convergence_checked) {
     printf("Convergence: dt/2 = %.3g s at the critical speed changes the moment DAF by %.3f%% "
-           "(deflection %.3f%%)",
+           "(deflection %.3f%%",
            sum->convergence_dt, 100.0 * sum->convergence_change,
            100.0 * sum->convergence_change_deflection);
+    if (sum->convergence_change_reaction >= 0.0)
+      printf(", reactions up to %.3f%%", 100.0 * sum->convergence_change_reaction);
+    printf(")");
     if (sum->convergence_change > BD_SIM_CONVERGENCE_LIMIT)
       printf("  WARNING: above %.1f%%, %s", 100.0 * BD_SIM_CONVERGENCE_LIMIT,
              bd_plausibility_dt_advice(sum));
     printf("\n");
   }
-  if (sum->modes_checked)
+  if (sum->modes_checked) {
     printf("Modes: %zu instead of %zu modes at the critical speed change the moment DAF by "
-           "%.3f%% (deflection %.3f%%)%s\n",
+           "%.3f%% (deflection %.3f%%",
            sum->modes_n_check, sum->modes_n, 100.0 * sum->modes_change,
-           100.0 * sum->modes_change_deflection,
-           sum->modes_change > BD_SIM_CONVERGENCE_LIMIT ? "  WARNING: above 0.5%, " BD_PLAUS_MODES_ADVICE : "");
+           100.0 * sum->modes_change_deflection);
+    if (sum->modes_change_reaction >= 0.0)
+      printf(", reactions up to %.3f%%", 100.0 * sum->modes_change_reaction);
+    printf(")%s\n", sum->modes_change > BD_SIM_CONVERGENCE_LIMIT
+                        ? "  WARNING: above 0.5%, " BD_PLAUS_MODES_ADVICE
+                        : "");
+  }
 }
 
 static void warnings(const bd_model *md, const bd_sim_speed *res) {

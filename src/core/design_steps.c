@@ -81,12 +81,14 @@ bd_design_convergence bd_design_convergence_of(const bd_sim_summary *summary,
   c.daf_moment_half_dt = summary->convergence_daf;
   c.change_moment = summary->convergence_change;
   c.change_deflection = summary->convergence_change_deflection;
+  c.change_reaction = summary->convergence_change_reaction;
   c.modes_checked = summary->modes_checked;
   c.n_modes = summary->modes_n;
   c.n_modes_check = summary->modes_n_check;
   c.daf_moment_modes = summary->modes_daf;
   c.change_moment_modes = summary->modes_change;
   c.change_deflection_modes = summary->modes_change_deflection;
+  c.change_reaction_modes = summary->modes_change_reaction;
   return c;
 }
 

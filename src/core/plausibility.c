@@ -197,6 +197,18 @@ void bd_plausibility_convergence(const bd_sim_summary *sum, bd_warnings *ws) {
     param(w, "limit", BD_SIM_CONVERGENCE_LIMIT, "1");
     param(w, "dt", sum->convergence_dt, "s");
   }
+  if (sum && sum->convergence_checked &&
+      sum->convergence_change_reaction > BD_SIM_CONVERGENCE_LIMIT) {
+    bd_warning *w = add(ws, "convergence_dt_reaction", BD_WARN_WARNING, "simulation",
+                        "a support reaction's DAF changes by %.2f%% with half the time step "
+                        "(limit %.1f%%): the reactions are not converged in the time step (the "
+                        "moment may be); %s",
+                        100.0 * sum->convergence_change_reaction, 100.0 * BD_SIM_CONVERGENCE_LIMIT,
+                        bd_plausibility_dt_advice(sum));
+    param(w, "change", sum->convergence_change_reaction, "1");
+    param(w, "limit", BD_SIM_CONVERGENCE_LIMIT, "1");
+    param(w, "dt", sum->convergence_dt, "s");
+  }
   if (sum && sum->modes_checked && sum->modes_change > BD_SIM_CONVERGENCE_LIMIT) {
     bd_warning *w = add(ws, "convergence_modes", BD_WARN_WARNING, "simulation",
                         "the moment DAF changes by %.2f%% from %zu to %zu modes (limit %.1f%%): "
@@ -204,6 +216,18 @@ void bd_plausibility_convergence(const bd_sim_summary *sum, bd_warnings *ws) {
                         100.0 * sum->modes_change, sum->modes_n, sum->modes_n_check,
                         100.0 * BD_SIM_CONVERGENCE_LIMIT, BD_PLAUS_MODES_ADVICE);
     param(w, "change", sum->modes_change, "1");
+    param(w, "limit", BD_SIM_CONVERGENCE_LIMIT, "1");
+    param(w, "modes", (double)sum->modes_n, "1");
+    param(w, "modes_check", (double)sum->modes_n_check, "1");
+  }
+  if (sum && sum->modes_checked && sum->modes_change_reaction > BD_SIM_CONVERGENCE_LIMIT) {
+    bd_warning *w = add(ws, "convergence_modes_reaction", BD_WARN_WARNING, "simulation",
+                        "a support reaction's DAF changes by %.2f%% from %zu to %zu modes "
+                        "(limit %.1f%%): the reactions are not converged in the number of "
+                        "modes (the moment may be); %s",
+                        100.0 * sum->modes_change_reaction, sum->modes_n, sum->modes_n_check,
+                        100.0 * BD_SIM_CONVERGENCE_LIMIT, BD_PLAUS_MODES_ADVICE);
+    param(w, "change", sum->modes_change_reaction, "1");
     param(w, "limit", BD_SIM_CONVERGENCE_LIMIT, "1");
     param(w, "modes", (double)sum->modes_n, "1");
     param(w, "modes_check", (double)sum->modes_n_check, "1");

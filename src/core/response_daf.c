@@ -254,6 +254,18 @@ static bd_status daf_supports(const bd_response *r, bd_daf *out, bd_error *err) 
   return worst;
 }
 
+double bd_daf_reaction_change(const bd_daf *a, const bd_daf *ref) {
+  double worst = -1.0;
+  size_t n = a->n_supports < ref->n_supports ? a->n_supports : ref->n_supports;
+  for (size_t k = 0; k < n; k++) {
+    const bd_daf_support *p = &a->support[k], *q = &ref->support[k];
+    if (!p->has_reaction || !q->has_reaction || !(q->daf_reaction > 0.0)) continue;
+    double c = fabs(p->daf_reaction - q->daf_reaction) / q->daf_reaction;
+    if (c > worst) worst = c;
+  }
+  return worst;
+}
+
 bd_status bd_response_daf(const bd_response *r, const double *force, const double *offset,
                           size_t n_axles, bd_daf *out, bd_error *err) {
   const char *fn = "bd_response_daf";

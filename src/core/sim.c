@@ -383,6 +383,7 @@ static bd_status convergence(const bd_model *md, const bd_modes *m, bd_road *roa
   sum->convergence_change = fabs(crit->first.daf_moment - res.daf.daf_moment) / res.daf.daf_moment;
   sum->convergence_change_deflection =
       fabs(crit->first.daf_deflection - res.daf.daf_deflection) / res.daf.daf_deflection;
+  sum->convergence_change_reaction = bd_daf_reaction_change(&crit->first, &res.daf);
   return BD_OK;
 }
 
@@ -416,6 +417,7 @@ static bd_status modes_check(const bd_model *md, const bd_modes *m, bd_road *roa
   sum->modes_change = fabs(crit->first.daf_moment - res.daf.daf_moment) / res.daf.daf_moment;
   sum->modes_change_deflection =
       fabs(crit->first.daf_deflection - res.daf.daf_deflection) / res.daf.daf_deflection;
+  sum->modes_change_reaction = bd_daf_reaction_change(&crit->first, &res.daf);
   return BD_OK;
 }
 

@@ -19,6 +19,7 @@ void bd_simulate_deck_record_dt(bd_sim_summary *s, double dt_half, double moment
   s->convergence_daf = moment_half;
   s->convergence_change = change(moment, moment_half);
   s->convergence_change_deflection = change(deflection, deflection_half);
+  s->convergence_change_reaction = -1.0; /* the deck's reactions are not rerun */
 }
 
 void bd_simulate_deck_record_modes(bd_sim_summary *s, size_t n, size_t n_check, double moment,
@@ -30,6 +31,7 @@ void bd_simulate_deck_record_modes(bd_sim_summary *s, size_t n, size_t n_check, 
   s->modes_daf = moment_check;
   s->modes_change = change(moment, moment_check);
   s->modes_change_deflection = change(deflection, deflection_check);
+  s->modes_change_reaction = -1.0;
 }
 
 size_t bd_simulate_deck_check_modes(size_t n) { return 2 * n < BD_MAX_MODES ? 2 * n : BD_MAX_MODES; }

@@ -729,6 +729,7 @@ bd_status bd_vbi_run_on(const bd_vbi_bridge *br, bd_response *resp, const bd_roa
       r2.daf.daf_deflection > 0.0
           ? fabs(out->daf.daf_deflection - r2.daf.daf_deflection) / r2.daf.daf_deflection
           : 0.0;
+  out->daf_change_reaction = bd_daf_reaction_change(&out->daf, &r2.daf);
   return BD_OK;
 }
 

@@ -30,6 +30,8 @@ void bd_json_convergence(bd_jdoc *d, bd_jnode *parent, const bd_design_convergen
   bd_jdoc_add_number(d, o, "daf_moment_half_dt", c->daf_moment_half_dt);
   bd_jdoc_add_number(d, o, "relative_change_moment", c->change_moment);
   bd_jdoc_add_number(d, o, "relative_change_deflection", c->change_deflection);
+  if (c->change_reaction >= 0.0)
+    bd_jdoc_add_number(d, o, "relative_change_reaction", c->change_reaction);
   bd_jdoc_add_bool(d, o, "converged", c->change_moment <= BD_SIM_CONVERGENCE_LIMIT);
   if (!c->modes_checked) return;
   bd_jnode *mo = bd_jdoc_add_object(d, o, "modes");
@@ -38,6 +40,8 @@ void bd_json_convergence(bd_jdoc *d, bd_jnode *parent, const bd_design_convergen
   bd_jdoc_add_number(d, mo, "daf_moment_check", c->daf_moment_modes);
   bd_jdoc_add_number(d, mo, "relative_change_moment", c->change_moment_modes);
   bd_jdoc_add_number(d, mo, "relative_change_deflection", c->change_deflection_modes);
+  if (c->change_reaction_modes >= 0.0)
+    bd_jdoc_add_number(d, mo, "relative_change_reaction", c->change_reaction_modes);
   bd_jdoc_add_bool(d, mo, "converged", c->change_moment_modes <= BD_SIM_CONVERGENCE_LIMIT);
 }
 

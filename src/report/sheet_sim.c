@@ -176,6 +176,12 @@ void bd_sheet_convergence_rows(sheet *s) {
     snprintf(k, sizeof k, "%s: %s", lim,
              c->change_moment <= BD_SIM_CONVERGENCE_LIMIT ? "converged" : "NOT converged");
     kv(s, "Time step: moment DAF with dt/2 at v_cr", "Δ_dt", b, k);
+    if (c->change_reaction >= 0.0) {
+      snprintf(b, sizeof b, "Δ = %s %%", num(s, 100.0 * c->change_reaction, 3, "dt change R"));
+      snprintf(k, sizeof k, "%s: %s", lim,
+               c->change_reaction <= BD_SIM_CONVERGENCE_LIMIT ? "converged" : "NOT converged");
+      kv(s, "Time step: support reaction DAFs with dt/2 (largest)", "ΔR_dt", b, k);
+    }
   } else {
     kv(s, "Time step: moment DAF with dt/2", "Δ_dt", "not checked",
        "moving forces, or analysis.convergence_check off");
@@ -185,6 +191,13 @@ void bd_sheet_convergence_rows(sheet *s) {
     snprintf(k, sizeof k, "%zu → %zu modes, %s: %s", c->n_modes, c->n_modes_check, lim,
              c->change_moment_modes <= BD_SIM_CONVERGENCE_LIMIT ? "converged" : "NOT converged");
     kv(s, "Modes: moment DAF with twice the modes", "Δ_modes", b, k);
+    if (c->change_reaction_modes >= 0.0) {
+      snprintf(b, sizeof b, "Δ = %s %%",
+               num(s, 100.0 * c->change_reaction_modes, 3, "modes change R"));
+      snprintf(k, sizeof k, "%s: %s", lim,
+               c->change_reaction_modes <= BD_SIM_CONVERGENCE_LIMIT ? "converged" : "NOT converged");
+      kv(s, "Modes: support reaction DAFs with twice the modes (largest)", "ΔR_modes", b, k);
+    }
   } else {
     kv(s, "Modes: moment DAF with twice the modes", "Δ_modes", "not checked", "");
   }
