@@ -186,52 +186,50 @@ const char *bd_plausibility_dt_advice(const bd_sim_summary *sum) {
                                               : "reduce analysis.dt";
 }
 
+/* The warning of the dt/2 check for quantity what ("the moment DAF", "a
+ * support reaction's DAF") changing by change; tail says what is not
+ * converged. */
+static void dt_warning(const bd_sim_summary *sum, bd_warnings *ws, const char *code,
+                       const char *what, double change, const char *tail) {
+  bd_warning *w = add(ws, code, BD_WARN_WARNING, "simulation",
+                      "%s changes by %.2f%% with half the time step (limit %.1f%%): %s; %s", what,
+                      100.0 * change, 100.0 * BD_SIM_CONVERGENCE_LIMIT, tail,
+                      bd_plausibility_dt_advice(sum));
+  param(w, "change", change, "1");
+  param(w, "limit", BD_SIM_CONVERGENCE_LIMIT, "1");
+  param(w, "dt", sum->convergence_dt, "s");
+}
+
+/* The same for the modes check. */
+static void modes_warning(const bd_sim_summary *sum, bd_warnings *ws, const char *code,
+                          const char *what, double change, const char *tail) {
+  bd_warning *w = add(ws, code, BD_WARN_WARNING, "simulation",
+                      "%s changes by %.2f%% from %zu to %zu modes (limit %.1f%%): %s; %s", what,
+                      100.0 * change, sum->modes_n, sum->modes_n_check,
+                      100.0 * BD_SIM_CONVERGENCE_LIMIT, tail, BD_PLAUS_MODES_ADVICE);
+  param(w, "change", change, "1");
+  param(w, "limit", BD_SIM_CONVERGENCE_LIMIT, "1");
+  param(w, "modes", (double)sum->modes_n, "1");
+  param(w, "modes_check", (double)sum->modes_n_check, "1");
+}
+
 void bd_plausibility_convergence(const bd_sim_summary *sum, bd_warnings *ws) {
-  if (sum && sum->convergence_checked && sum->convergence_change > BD_SIM_CONVERGENCE_LIMIT) {
-    bd_warning *w = add(ws, "convergence_dt", BD_WARN_WARNING, "simulation",
-                        "the moment DAF changes by %.2f%% with half the time step (limit %.1f%%): "
-                        "not converged in the time step; %s",
-                        100.0 * sum->convergence_change, 100.0 * BD_SIM_CONVERGENCE_LIMIT,
-                        bd_plausibility_dt_advice(sum));
-    param(w, "change", sum->convergence_change, "1");
-    param(w, "limit", BD_SIM_CONVERGENCE_LIMIT, "1");
-    param(w, "dt", sum->convergence_dt, "s");
-  }
-  if (sum && sum->convergence_checked &&
-      sum->convergence_change_reaction > BD_SIM_CONVERGENCE_LIMIT) {
-    bd_warning *w = add(ws, "convergence_dt_reaction", BD_WARN_WARNING, "simulation",
-                        "a support reaction's DAF changes by %.2f%% with half the time step "
-                        "(limit %.1f%%): the reactions are not converged in the time step (the "
-                        "moment may be); %s",
-                        100.0 * sum->convergence_change_reaction, 100.0 * BD_SIM_CONVERGENCE_LIMIT,
-                        bd_plausibility_dt_advice(sum));
-    param(w, "change", sum->convergence_change_reaction, "1");
-    param(w, "limit", BD_SIM_CONVERGENCE_LIMIT, "1");
-    param(w, "dt", sum->convergence_dt, "s");
-  }
-  if (sum && sum->modes_checked && sum->modes_change > BD_SIM_CONVERGENCE_LIMIT) {
-    bd_warning *w = add(ws, "convergence_modes", BD_WARN_WARNING, "simulation",
-                        "the moment DAF changes by %.2f%% from %zu to %zu modes (limit %.1f%%): "
-                        "not converged in the number of modes; %s",
-                        100.0 * sum->modes_change, sum->modes_n, sum->modes_n_check,
-                        100.0 * BD_SIM_CONVERGENCE_LIMIT, BD_PLAUS_MODES_ADVICE);
-    param(w, "change", sum->modes_change, "1");
-    param(w, "limit", BD_SIM_CONVERGENCE_LIMIT, "1");
-    param(w, "modes", (double)sum->modes_n, "1");
-    param(w, "modes_check", (double)sum->modes_n_check, "1");
-  }
-  if (sum && sum->modes_checked && sum->modes_change_reaction > BD_SIM_CONVERGENCE_LIMIT) {
-    bd_warning *w = add(ws, "convergence_modes_reaction", BD_WARN_WARNING, "simulation",
-                        "a support reaction's DAF changes by %.2f%% from %zu to %zu modes "
-                        "(limit %.1f%%): the reactions are not converged in the number of "
-                        "modes (the moment may be); %s",
-                        100.0 * sum->modes_change_reaction, sum->modes_n, sum->modes_n_check,
-                        100.0 * BD_SIM_CONVERGENCE_LIMIT, BD_PLAUS_MODES_ADVICE);
-    param(w, "change", sum->modes_change_reaction, "1");
-    param(w, "limit", BD_SIM_CONVERGENCE_LIMIT, "1");
-    param(w, "modes", (double)sum->modes_n, "1");
-    param(w, "modes_check", (double)sum->modes_n_check, "1");
-  }
+  const double lim = BD_SIM_CONVERGENCE_LIMIT;
+  if (!sum) return;
+  if (sum->convergence_checked && sum->convergence_change > lim)
+    dt_warning(sum, ws, "convergence_dt", "the moment DAF", sum->convergence_change,
+               "not converged in the time step");
+  if (sum->convergence_checked && sum->convergence_change_reaction > lim)
+    dt_warning(sum, ws, "convergence_dt_reaction", "a support reaction's DAF",
+               sum->convergence_change_reaction,
+               "the reactions are not converged in the time step (the moment may be)");
+  if (sum->modes_checked && sum->modes_change > lim)
+    modes_warning(sum, ws, "convergence_modes", "the moment DAF", sum->modes_change,
+                  "not converged in the number of modes");
+  if (sum->modes_checked && sum->modes_change_reaction > lim)
+    modes_warning(sum, ws, "convergence_modes_reaction", "a support reaction's DAF",
+                  sum->modes_change_reaction,
+                  "the reactions are not converged in the number of modes (the moment may be)");
 }
 
 void bd_plausibility_daf(double daf, double code_max, const char *what, bd_warnings *ws) {
