@@ -158,15 +158,20 @@ double bd_road_feature_elevation(const bd_road_feature *f, double x) {
   return 0.0;
 }
 
+/* The slope on a bump at u = x - position in [0, length], and on a ramp's
+ * run: one formula each for the two-sided and the one-sided slope. */
+static double bump_slope(const bd_road_feature *f, double u) {
+  return f->height * M_PI / f->length * cos(M_PI * u / f->length);
+}
+static double ramp_slope(const bd_road_feature *f) { return f->height / f->length; }
+
 double bd_road_feature_slope(const bd_road_feature *f, double x) {
   const double u = x - f->position;
   switch (f->kind) {
   case BD_ROAD_BUMP:
-    return (u >= 0.0 && u <= f->length)
-               ? f->height * M_PI / f->length * cos(M_PI * u / f->length)
-               : 0.0;
+    return (u >= 0.0 && u <= f->length) ? bump_slope(f, u) : 0.0;
   case BD_ROAD_RAMP:
-    return (u < 0.0 && u > -f->length) ? f->height / f->length : 0.0;
+    return (u < 0.0 && u > -f->length) ? ramp_slope(f) : 0.0;
   case BD_ROAD_PLANK:
   case BD_ROAD_GAP:
     return 0.0; /* rectangles: steps at the edges, flat elsewhere */
@@ -182,11 +187,11 @@ static double feature_slope_ahead(const bd_road_feature *f, double x, int dir) {
   switch (f->kind) {
   case BD_ROAD_BUMP:
     if (dir > 0 ? (u >= 0.0 && u < f->length) : (u > 0.0 && u <= f->length))
-      return f->height * M_PI / f->length * cos(M_PI * u / f->length);
+      return bump_slope(f, u);
     return 0.0;
   case BD_ROAD_RAMP:
     if (dir > 0 ? (u >= -f->length && u < 0.0) : (u > -f->length && u <= 0.0))
-      return f->height / f->length;
+      return ramp_slope(f);
     return 0.0;
   case BD_ROAD_PLANK:
   case BD_ROAD_GAP:

@@ -558,7 +558,7 @@ static bd_status time_loop(ws_t *w, bd_vbi_sink *sink, double dt, double dt_app,
   double t_need = 0.0;
   for (size_t k = 0; k < w->nveh; k++) {
     double S = w->veh[k].length, x = w->veh[k].x;
-    double dist = w->veh[k].in->direction < 0 ? x + S : w->L - x + S;
+    double dist = bd_vbi_exit_distance(w->veh[k].in->direction, x, S, w->L);
     if (dist > 0.0 && w->veh[k].in->speed > 0.0) t_need = fmax(t_need, dist / w->veh[k].in->speed);
   }
   t_need += p->free_vibration_time;

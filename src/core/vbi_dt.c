@@ -46,7 +46,7 @@ static double bounce_rule(const bd_vbi_bridge *br, const bd_vbi_vehicle *veh, si
   bd_vbi_start_positions(veh, n, p, with_road, L, x0);
   for (size_t k = 0; k < n; k++) {
     double w = bd_vehicle_bounce_omega(&veh[k].vehicle, 0), S = bd_vehicle_length(&veh[k].vehicle);
-    double dist = veh[k].direction < 0 ? x0[k] + S : L - x0[k] + S;
+    double dist = bd_vbi_exit_distance(veh[k].direction, x0[k], S, L);
     if (veh[k].initial_bounce == 0.0 || !(w > 0.0) || !(dist > 0.0)) continue;
     dt = fmin(dt, sqrt(12.0 * BD_VBI_BOUNCE_PHASE / (dist / veh[k].speed * w * w * w)));
   }

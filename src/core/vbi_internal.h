@@ -211,6 +211,14 @@ typedef struct bd_vbi_sink {
 } bd_vbi_sink;
 void bd_vbi_sink_accept(ws_t *w, bd_vbi_sink *s, double t);
 
+/* The distance [m] a vehicle of length S [m] with its front axle at x [m],
+ * travelling in direction dir (< 0: -x), still covers until its last axle
+ * has left a bridge of length L [m] (the time loop's cap, the initial
+ * bounce's step rule). */
+static inline double bd_vbi_exit_distance(int dir, double x, double S, double L) {
+  return dir < 0 ? x + S : L - x + S;
+}
+
 /* vbi_dt.c: the front axle's start position [m] of each vehicle into x0[n]
  * (start_x, else headway behind the vehicle before, else the approach's
  * start; L the bridge length [m]); the vehicle rule [s] (HUGE_VAL: nothing

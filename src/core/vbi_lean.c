@@ -79,7 +79,10 @@ static int lean_solve(ws_t *w, double h) {
 }
 
 /* The trial forces (the event functions of tyres in contact); 0 when one is
- * negative: the general step locates that event. */
+ * negative: the general step locates that event.  lean_bridge_forces with
+ * the bridge terms dropped (off the bridge they are zero): one function for
+ * both, through bd_vbi_trial_dots, ran the sweep of bench_vbi several per cent
+ * slower (24 December), so the road's step keeps its own pass. */
 static int lean_forces(ws_t *w) {
   for (size_t c = 0; c < w->ncont; c++) {
     contact_t *C = &w->con[c];
